@@ -1,0 +1,60 @@
+"""golfswing: dynamics of the golf swing and control of golf-swing robots.
+
+The public API (every CLI command is one of these calls)::
+
+    from golfswing import simulate, ActiveWrist, WristTorque
+    result = simulate(preset="lampsa-driver", wrist=ActiveWrist(WristTorque(15.0), onset_deg=210))
+    result.head_speed, result.ball_position, result.energy.efficiency
+    result.to_pandas(); result.plot("swing.png")
+"""
+
+from golfswing.actuation import (
+    ActiveWrist,
+    Constant,
+    FunctionProfile,
+    NaturalRelease,
+    PassiveActiveWrist,
+    PassiveWrist,
+    PiecewiseLinear,
+    Ramp,
+    Trapezoid,
+    WristTorque,
+    make_wrist_action,
+    parse_torque_spec,
+)
+from golfswing.api import resolve_params, simulate
+from golfswing.errors import GolfswingError, ParameterError, SwingError
+from golfswing.models import RigidDoublePendulum, build_model
+from golfswing.params import load_params, load_preset, preset_names, preset_toml
+from golfswing.simulation import SwingResult, Tolerances, simulate_swing
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "ActiveWrist",
+    "Constant",
+    "FunctionProfile",
+    "GolfswingError",
+    "NaturalRelease",
+    "ParameterError",
+    "PassiveActiveWrist",
+    "PassiveWrist",
+    "PiecewiseLinear",
+    "Ramp",
+    "RigidDoublePendulum",
+    "SwingError",
+    "SwingResult",
+    "Tolerances",
+    "Trapezoid",
+    "WristTorque",
+    "build_model",
+    "load_params",
+    "load_preset",
+    "make_wrist_action",
+    "parse_torque_spec",
+    "preset_names",
+    "preset_toml",
+    "resolve_params",
+    "simulate",
+    "simulate_swing",
+]

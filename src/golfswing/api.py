@@ -1,0 +1,46 @@
+"""The functions the CLI calls, one per command."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from golfswing.actuation.profiles import TorqueProfile
+from golfswing.actuation.wrist import NaturalRelease, WristAction
+from golfswing.analysis.criteria import Criterion
+from golfswing.errors import ParameterError
+from golfswing.models import build_model
+from golfswing.params.base import ParameterSet, load_params
+from golfswing.params.presets import load_preset
+from golfswing.simulation.integrate import Tolerances
+from golfswing.simulation.result import SwingResult
+from golfswing.simulation.swing import simulate_swing
+
+
+def resolve_params(params: ParameterSet | str | Path | None = None, preset: str | None = None) -> ParameterSet:
+    """A parameter set from an object, a TOML path, or a preset name (default ``lampsa-driver``)."""
+    if params is not None and preset is not None:
+        raise ParameterError("give either params or preset, not both")
+    if isinstance(params, ParameterSet):
+        return params
+    if params is not None:
+        return load_params(params)
+    return load_preset(preset or "lampsa-driver")
+
+
+def simulate(
+    params: ParameterSet | str | Path | None = None,
+    *,
+    preset: str | None = None,
+    wrist: WristAction = NaturalRelease(),
+    shoulder: TorqueProfile | str | float | None = None,
+    criterion: str | Criterion = "maximum",
+    tolerances: Tolerances = Tolerances(),
+) -> SwingResult:
+    """Simulate one downswing to impact.
+
+    >>> from golfswing import simulate
+    >>> round(simulate(preset="lampsa-driver").head_speed, 1)
+    47.1
+    """
+    model = build_model(resolve_params(params, preset))
+    return simulate_swing(model, wrist, shoulder, criterion, tolerances)

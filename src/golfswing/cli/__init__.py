@@ -1,0 +1,1 @@
+"""The ``golfswing`` command: a thin shell over :mod:`golfswing.api`."""

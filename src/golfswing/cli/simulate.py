@@ -1,0 +1,74 @@
+"""``golfswing simulate``: one swing to impact."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import click
+
+from golfswing.analysis.criteria import CRITERIA
+from golfswing.api import simulate as simulate_api
+from golfswing.cli.options import (
+    dumps,
+    load_params_option,
+    output_options,
+    params_options,
+    shoulder_from_options,
+    shoulder_options,
+    wrist_from_options,
+    wrist_options,
+)
+from golfswing.io import atomic_write
+from golfswing.simulation.integrate import Tolerances
+from golfswing.simulation.result import SwingResult
+
+
+def write_outputs(result: SwingResult, options: dict[str, Any]) -> None:
+    """Print the summary and write the requested files, each one whole or not at all."""
+    plot_file: Path | None = options["plot_file"]
+    csv_file: Path | None = options["csv_file"]
+    figure = result.plot() if plot_file is not None else None
+    table = result.to_pandas() if csv_file is not None else None
+    if figure is not None and plot_file is not None:
+        from golfswing.visualisation.style import save_figure
+
+        save_figure(figure, plot_file)
+    if table is not None and csv_file is not None:
+        atomic_write(csv_file, lambda tmp: table.to_csv(tmp))
+    click.echo(dumps(result.to_dict()) if options["as_json"] else result.summary())
+
+
+@click.command()
+@params_options
+@click.option(
+    "--model", type=click.Choice(["rigid"]), default=None, help="Model family; default: the one the parameters are for."
+)
+@wrist_options
+@shoulder_options
+@click.option(
+    "--criterion", type=click.Choice(list(CRITERIA)), default="maximum", show_default=True, help="Impact criterion."
+)
+@click.option("--rtol", type=float, default=Tolerances().rtol, show_default=True, help="Integrator relative tolerance.")
+@output_options
+def simulate(**options: Any) -> None:
+    """Simulate one downswing to impact and report head speed, ball position and energy."""
+    params = load_params_option(options["preset"], options["params_file"], default="lampsa-driver")
+    if options["model"] is not None and options["model"] != params.model:
+        raise click.UsageError(f"--model {options['model']}: the parameters are for the {params.model!r} model")
+    result = simulate_api(
+        params,
+        wrist=wrist_from_options(options),
+        shoulder=shoulder_from_options(options),
+        criterion=options["criterion"],
+        tolerances=Tolerances(rtol=options["rtol"], atol=options["rtol"]),
+    )
+    write_outputs(result, options)
+    if options["csv_file"] is None and options["plot_file"] is None:
+        return
+    out = [str(p) for p in (options["plot_file"], options["csv_file"]) if p is not None]
+    click.echo(f"wrote {', '.join(out)}", err=True)
+
+
+def register(group: click.Group) -> None:
+    group.add_command(simulate)

@@ -1,0 +1,39 @@
+"""Exceptions raised by golfswing.
+
+Every error a user can cause derives from :class:`GolfswingError`; the CLI turns
+those into a one-line message and exit code 2.
+"""
+
+from __future__ import annotations
+
+
+class GolfswingError(Exception):
+    """Base class for errors caused by inputs (parameters, options, files)."""
+
+
+class ParameterError(GolfswingError, ValueError):
+    """A parameter file or value is missing, unknown, malformed or out of range."""
+
+
+class ActuationError(GolfswingError, ValueError):
+    """A torque profile or wrist action is malformed."""
+
+
+class SwingError(GolfswingError, RuntimeError):
+    """The simulated swing cannot reach impact (or cannot start, or release)."""
+
+
+class TorqueTooWeak(SwingError):
+    """The shoulder torque cannot drive the arm forward."""
+
+
+class ReleaseNotReached(SwingError):
+    """The wrist never releases before the swing ends."""
+
+
+class TorqueLimitExceeded(SwingError):
+    """Holding the wrist locked would need more torque than the limit T allows."""
+
+
+class ImpactNotReached(SwingError):
+    """The impact criterion has no root on the swing."""

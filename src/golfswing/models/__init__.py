@@ -1,0 +1,21 @@
+"""Swing models: each a set of equations of motion.
+
+``MODEL_TYPES`` maps the ``model`` key of parameter files to the class that
+turns those parameters into equations; :func:`build_model` dispatches on it.
+"""
+
+from __future__ import annotations
+
+from golfswing.models.base import SwingModel
+from golfswing.models.rigid import RigidDoublePendulum
+from golfswing.params.base import ParameterSet
+
+MODEL_TYPES: dict[str, type[SwingModel]] = {"rigid": RigidDoublePendulum}
+
+
+def build_model(params: ParameterSet) -> SwingModel:
+    """The model of the family named by ``params.model``."""
+    return MODEL_TYPES[params.model](params)  # type: ignore[call-arg]
+
+
+__all__ = ["MODEL_TYPES", "RigidDoublePendulum", "SwingModel", "build_model"]

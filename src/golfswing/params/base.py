@@ -1,0 +1,119 @@
+"""Parameter sets: a model's named sections, loaded from and written to TOML.
+
+A parameter set is a frozen dataclass whose fields are sections (see
+:mod:`golfswing.params.schema`).  Each model family registers its parameter
+set under the ``model`` key used in files, so ``load_params`` can read a
+preset of any model and the CLI stays model-agnostic.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, ClassVar, TypeVar
+
+import tomli_w
+
+from golfswing.errors import ParameterError
+from golfswing.params.schema import section_docs, section_from_mapping, section_to_mapping
+
+P = TypeVar("P", bound="ParameterSet")
+
+_REGISTRY: dict[str, type[ParameterSet]] = {}
+
+
+class ParameterSet:
+    """Mixin for a frozen dataclass made of parameter sections."""
+
+    model: ClassVar[str]
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        if "model" in cls.__dict__:
+            _REGISTRY[cls.model] = cls
+
+    @classmethod
+    def section_types(cls) -> dict[str, type]:
+        """Map of section name to its dataclass."""
+        hints = {f.name: f.type for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
+        module = __import__(cls.__module__, fromlist=["_"])
+        return {name: getattr(module, str(t)) if isinstance(t, str) else t for name, t in hints.items()}
+
+    @classmethod
+    def from_mapping(cls: type[P], data: Mapping[str, Any], source: str | None = None) -> P:
+        """Build from a mapping shaped like the TOML file (``model`` key optional)."""
+        types = cls.section_types()
+        prefix = f"{source}: " if source else ""
+        unknown = sorted(set(data) - set(types) - {"model", "description"})
+        if unknown:
+            raise ParameterError(f"{prefix}{unknown[0]}: unknown section (expected: {', '.join(types)})")
+        sections = {}
+        for name, section_type in types.items():
+            if name not in data:
+                raise ParameterError(f"{prefix}[{name}]: missing section")
+            sections[name] = section_from_mapping(section_type, data[name], section=name, source=source)
+        return cls(**sections)
+
+    def to_mapping(self) -> dict[str, Any]:
+        """The parameter set as a mapping that :meth:`from_mapping` accepts back."""
+        out: dict[str, Any] = {"model": self.model}
+        for field in dataclasses.fields(self):  # type: ignore[arg-type]
+            out[field.name] = section_to_mapping(getattr(self, field.name))
+        return out
+
+    def to_toml(self, description: str | None = None) -> str:
+        """TOML text with one comment line per key naming what it is."""
+        lines = []
+        if description:
+            lines.append(f"description = {tomli_w.dumps({'d': description})[4:].strip()}")
+        lines.append(f'model = "{self.model}"')
+        for field in dataclasses.fields(self):  # type: ignore[arg-type]
+            section = getattr(self, field.name)
+            docs = section_docs(type(section))
+            lines.append("")
+            lines.append(f"[{field.name}]")
+            for key, value in section_to_mapping(section).items():
+                rendered = tomli_w.dumps({key: value}).strip()
+                lines.append(f"{rendered}  # {docs[key]}")
+        return "\n".join(lines) + "\n"
+
+    def replace(self: P, **sections: Any) -> P:
+        """A copy with whole sections replaced."""
+        return dataclasses.replace(self, **sections)  # type: ignore[type-var]
+
+
+def registered_models() -> dict[str, type[ParameterSet]]:
+    """Model name to parameter-set class, for every registered model family."""
+    return dict(_REGISTRY)
+
+
+def params_from_mapping(data: Mapping[str, Any], source: str | None = None) -> ParameterSet:
+    """Build the parameter set named by ``data['model']`` (default ``rigid``)."""
+    prefix = f"{source}: " if source else ""
+    model = data.get("model", "rigid")
+    if model not in _REGISTRY:
+        raise ParameterError(f"{prefix}model: unknown model {model!r} (expected one of: {', '.join(_REGISTRY)})")
+    return _REGISTRY[model].from_mapping(data, source=source)
+
+
+def read_toml(path: str | Path) -> dict[str, Any]:
+    """Read a TOML file, turning I/O and syntax problems into ParameterError."""
+    path = Path(path)
+    try:
+        with path.open("rb") as handle:
+            return tomllib.load(handle)
+    except FileNotFoundError:
+        raise ParameterError(f"{path}: no such parameter file") from None
+    except IsADirectoryError:
+        raise ParameterError(f"{path}: is a directory, not a parameter file") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ParameterError(f"{path}: not valid TOML ({exc})") from None
+    except OSError as exc:
+        raise ParameterError(f"{path}: cannot read ({exc.strerror})") from None
+
+
+def load_params(path: str | Path) -> ParameterSet:
+    """Load a parameter file of any registered model."""
+    return params_from_mapping(read_toml(path), source=str(path))

@@ -1,0 +1,42 @@
+"""Presets shipped inside the package as TOML files."""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+from golfswing.errors import ParameterError
+from golfswing.params.base import ParameterSet, params_from_mapping, read_toml
+
+
+def _preset_dir() -> Path:
+    return Path(str(resources.files("golfswing.params") / "presets"))
+
+
+def preset_names() -> list[str]:
+    """Names of the shipped presets, sorted."""
+    return sorted(p.stem for p in _preset_dir().glob("*.toml"))
+
+
+def preset_path(name: str) -> Path:
+    """Path of preset ``name``; ParameterError names the choices if it does not exist."""
+    path = _preset_dir() / f"{name}.toml"
+    if not path.is_file():
+        raise ParameterError(f"preset {name!r}: no such preset (available: {', '.join(preset_names())})")
+    return path
+
+
+def preset_description(name: str) -> str:
+    """The one-line description stored in the preset."""
+    return str(read_toml(preset_path(name)).get("description", ""))
+
+
+def load_preset(name: str) -> ParameterSet:
+    """Load shipped preset ``name``."""
+    path = preset_path(name)
+    return params_from_mapping(read_toml(path), source=f"preset {name}")
+
+
+def preset_toml(name: str) -> str:
+    """The preset as TOML text that ``--params`` accepts back."""
+    return load_preset(name).to_toml(description=preset_description(name))

@@ -1,0 +1,114 @@
+"""Integration of a smooth ODE segment up to the first of several events.
+
+Nothing here knows about golf: a right-hand side, a start, an end time and
+event functions go in; a dense solution and the event that ended it come out.
+Events are located by scipy as roots of the event function on the
+integrator's continuous (dense-output) solution, and the segment stops there
+so the caller can restart with new equations at the discontinuity.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.integrate import solve_ivp
+
+Vector = NDArray[np.float64]
+RightHandSide = Callable[[float, Vector], Vector]
+
+
+@dataclass(frozen=True)
+class Event:
+    """Stop where ``function(t, y)`` crosses zero in ``direction`` (+1, -1, or 0 for either)."""
+
+    name: str
+    function: Callable[[float, Vector], float]
+    direction: int = 0
+
+
+@dataclass(frozen=True)
+class Tolerances:
+    """Integrator settings.  The defaults give head speeds converged to ~1e-9 relative."""
+
+    rtol: float = 1e-10
+    atol: float = 1e-10
+    method: str = "DOP853"
+    max_step: float = math.inf
+
+    def tightened(self, factor: float) -> Tolerances:
+        """The same settings with both tolerances divided by ``factor``."""
+        return Tolerances(self.rtol / factor, self.atol / factor, self.method, self.max_step)
+
+
+@dataclass(frozen=True)
+class Segment:
+    """One smooth stretch of a solution, from ``t0`` to ``t1``."""
+
+    t0: float
+    t1: float
+    y0: Vector
+    y1: Vector
+    dense: Callable[[float | Vector], Vector]
+    event: str | None
+    n_rhs: int
+
+    def __call__(self, t: float | Vector) -> Vector:
+        return self.dense(t)
+
+
+class IntegrationFailed(RuntimeError):
+    """The integrator could not proceed (step size underflow and the like)."""
+
+
+def integrate_segment(
+    rhs: RightHandSide,
+    t0: float,
+    y0: Vector,
+    t_end: float,
+    events: Sequence[Event],
+    tolerances: Tolerances = Tolerances(),
+) -> Segment:
+    """Integrate from ``t0`` until ``t_end`` or the first event, whichever comes first.
+
+    When several events fall on the same instant the first in ``events`` wins.
+    """
+    wrapped = []
+    for event in events:
+        fn = _as_scipy_event(event)
+        wrapped.append(fn)
+    solution = solve_ivp(
+        rhs,
+        (t0, t_end),
+        np.asarray(y0, dtype=float),
+        method=tolerances.method,
+        rtol=tolerances.rtol,
+        atol=tolerances.atol,
+        max_step=tolerances.max_step,
+        events=wrapped or None,
+        dense_output=True,
+    )
+    if solution.status == -1:
+        raise IntegrationFailed(solution.message)
+    fired: str | None = None
+    t1 = float(solution.t[-1])
+    y1 = solution.y[:, -1].copy()
+    if solution.status == 1:
+        for event, times, states in zip(events, solution.t_events, solution.y_events):
+            if len(times) and times[-1] == t1:
+                fired = event.name
+                y1 = states[-1].copy()
+                break
+    return Segment(t0, t1, np.asarray(y0, dtype=float), y1, solution.sol, fired, int(solution.nfev))
+
+
+def _as_scipy_event(event: Event) -> Callable[[float, Vector], float]:
+    def function(t: float, y: Vector) -> float:
+        return event.function(t, y)
+
+    function.terminal = True  # type: ignore[attr-defined]
+    function.direction = event.direction  # type: ignore[attr-defined]
+    return function

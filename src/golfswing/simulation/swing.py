@@ -1,0 +1,308 @@
+"""A downswing as a sequence of smooth phases with restarts at every switch.
+
+Phase 1 holds the wrist locked (the holding torque is computed at every
+instant); the wrist is released at the natural release point (NW, AW) or at a
+chosen arm angle (PW, PAW); wrist torques switch on and off at arm angles;
+shoulder-torque profiles have breakpoints in time.  Each switch is an event
+located on the continuous solution, and the integrator restarts there with
+the new equations.  The swing ends at the first root of the impact criterion.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from golfswing.actuation.profiles import TorqueProfile, parse_torque_spec
+from golfswing.actuation.wrist import (
+    ActiveWrist,
+    NaturalRelease,
+    PassiveActiveWrist,
+    PassiveWrist,
+    WristAction,
+    WristTorque,
+)
+from golfswing.analysis.criteria import Criterion, get_criterion
+from golfswing.errors import (
+    ImpactNotReached,
+    ReleaseNotReached,
+    SwingError,
+    TorqueLimitExceeded,
+    TorqueTooWeak,
+)
+from golfswing.models.base import ARM, WRIST, SwingModel, Vector
+from golfswing.simulation.integrate import Event, Segment, Tolerances, integrate_segment
+from golfswing.simulation.result import Phase, SwingEvent, SwingResult
+
+TWO_PI = 2.0 * math.pi
+
+
+@dataclass
+class _TorqueWindow:
+    """A wrist torque acting between two arm angles (rad); onset None = already on."""
+
+    torque: WristTorque
+    onset: float | None
+    termination: float | None
+    on_since: float | None = None  # time the torque switched on
+    finished: bool = False
+
+    def frozen(self) -> Callable[[float], float]:
+        """The torque of time as it stands now (phases keep their own copy)."""
+        if self.on_since is None or self.finished:
+            return _zero
+        torque, on_since = self.torque, self.on_since
+        return lambda t: torque.value(t - on_since)
+
+
+@dataclass
+class _Run:
+    model: SwingModel
+    wrist: WristAction
+    shoulder: TorqueProfile
+    criterion: Criterion
+    tolerances: Tolerances
+    t_max: float
+    n: int = 0
+    segments: list[Phase] = field(default_factory=list)
+    events: list[SwingEvent] = field(default_factory=list)
+    breakpoints: list[float] = field(default_factory=list)
+
+    # -- equations -------------------------------------------------------
+    def rhs_factory(self, locked: bool, wrist_torque: Callable[[float], float]):
+        model, shoulder, n = self.model, self.shoulder, self.n
+
+        def rhs(t: float, y: Vector) -> Vector:
+            q, qd = y[:n], y[n : 2 * n]
+            tau1 = shoulder(t)
+            qdd, tau2 = model.accelerations(q, qd, tau1, 0.0 if locked else wrist_torque(t), locked)
+            out = np.empty_like(y)
+            out[:n] = qd
+            out[n : 2 * n] = qdd
+            out[2 * n] = tau1 * qd[ARM]
+            out[2 * n + 1] = tau2 * qd[WRIST]
+            out[2 * n + 2] = model.dissipation_power(q, qd)
+            return out
+
+        return rhs
+
+    def holding_torque(self, t: float, y: Vector) -> float:
+        n = self.n
+        return self.model.accelerations(y[:n], y[n : 2 * n], self.shoulder(t), 0.0, True)[1]
+
+    def criterion_residual(self, locked: bool, wrist_torque: Callable[[float], float]):
+        model, n, shoulder, criterion = self.model, self.n, self.shoulder, self.criterion
+
+        def residual(t: float, y: Vector) -> float:
+            q, qd = y[:n], y[n : 2 * n]
+            qdd, _ = model.accelerations(q, qd, shoulder(t), 0.0 if locked else wrist_torque(t), locked)
+            return criterion.residual(model, q, qd, qdd)
+
+        return residual
+
+    def arm_angle_event(self, name: str, angle: float) -> Event:
+        return Event(name, lambda t, y: y[ARM] - angle, +1)
+
+    def record(self, name: str, t: float, y: Vector) -> None:
+        self.events.append(SwingEvent(name, t, math.degrees(y[ARM]), math.degrees(y[WRIST])))
+
+    # -- integration of one stage until one of its events ---------------
+    def advance(
+        self, t: float, y: Vector, locked: bool, wrist_torque: Callable[[float], float], events: list[Event]
+    ) -> Segment:
+        """Integrate across time breakpoints until an event fires or t_max is reached."""
+        n = self.n
+        rhs = self.rhs_factory(locked, wrist_torque)
+        common = [
+            Event("arm_stalled", lambda t_, y_: y_[n + ARM], -1),
+            Event("arm_limit", lambda t_, y_: y_[ARM] - (self.q0_arm + TWO_PI), +1),
+        ]
+        while True:
+            later = [b for b in self.breakpoints if b > t + 1e-12]
+            t_end = min([self.t_max, *later])
+            segment = integrate_segment(rhs, t, y, t_end, [*events, *common], self.tolerances)
+            self.segments.append(Phase(segment, locked, wrist_torque))
+            t, y = segment.t1, segment.y1
+            if segment.event == "arm_stalled":
+                raise TorqueTooWeak(
+                    f"the arm stops at t = {t:.4f} s, arm angle {math.degrees(y[ARM]):.2f} deg, "
+                    "before impact: the shoulder torque is too weak for this swing"
+                )
+            if segment.event is not None:
+                return segment
+            if t >= self.t_max or segment.event == "arm_limit":
+                return segment
+            self.record("breakpoint", t, y)
+
+    # -- the swing -------------------------------------------------------
+    def run(self) -> SwingResult:
+        model = self.model
+        self.n = model.n_dof
+        q0, qd0 = model.initial_state()
+        self.q0_arm = float(q0[ARM])
+        y0 = np.concatenate([q0, qd0, np.zeros(3)])
+        self.breakpoints = sorted(set(self.shoulder.breakpoints))
+        t, y = 0.0, y0.copy()
+
+        qdd0, _ = model.accelerations(q0, qd0, self.shoulder(0.0), 0.0, True)
+        if qd0[ARM] <= 0.0 and qdd0[ARM] <= 0.0:
+            raise TorqueTooWeak(
+                f"the shoulder torque {self.shoulder(0.0):.4g} N m cannot start the downswing "
+                f"(initial arm acceleration {qdd0[ARM]:.4g} rad/s^2)"
+            )
+
+        t, y = self.locked_stage(t, y)
+        window = self.torque_window()
+        return self.free_stage(t, y, window, y0)
+
+    def locked_stage(self, t: float, y: Vector) -> tuple[float, Vector]:
+        wrist = self.wrist
+        holding = self.holding_torque
+        natural = Event("natural_release", holding, -1)
+        if holding(t, y) <= 0.0:
+            self.record("natural_release", t, y)
+            natural_done = True
+        else:
+            natural_done = False
+        if isinstance(wrist, (PassiveWrist, PassiveActiveWrist)):
+            release = math.radians(wrist.release_deg)
+            limit = wrist.torque_limit_Nm
+            if release <= y[ARM]:
+                raise SwingError(
+                    f"release angle {wrist.release_deg} deg: must be after the initial arm angle "
+                    f"{math.degrees(y[ARM]):.2f} deg"
+                )
+            while True:
+                events = [
+                    Event("torque_limit", lambda t_, y_: holding(t_, y_) + limit, -1),
+                    self.arm_angle_event("release", release),
+                ]
+                if not natural_done:
+                    events.insert(0, natural)
+                segment = self.advance(t, y, True, _zero, events)
+                t, y = segment.t1, segment.y1
+                if segment.event == "natural_release":
+                    self.record("natural_release", t, y)
+                    natural_done = True
+                    continue
+                if segment.event == "release":
+                    if not natural_done:
+                        raise SwingError(
+                            f"release angle {wrist.release_deg} deg comes before the natural release "
+                            "point: the wrist would have to be pushed open (use NW or a later release)"
+                        )
+                    self.record("release", t, y)
+                    return t, y
+                if segment.event == "torque_limit":
+                    raise TorqueLimitExceeded(
+                        f"holding the wrist locked needs more than {limit:g} N m at arm angle "
+                        f"{math.degrees(y[ARM]):.2f} deg, before the release at {wrist.release_deg} deg"
+                    )
+                raise ReleaseNotReached(
+                    f"the arm never reaches the release angle {wrist.release_deg} deg "
+                    f"(t = {t:.3f} s, arm angle {math.degrees(y[ARM]):.2f} deg)"
+                )
+        if natural_done:
+            self.record("release", t, y)
+            return t, y
+        segment = self.advance(t, y, True, _zero, [natural])
+        t, y = segment.t1, segment.y1
+        if segment.event != "natural_release":
+            raise ReleaseNotReached(
+                f"the holding torque never turns negative: no natural release by t = {t:.3f} s "
+                f"(arm angle {math.degrees(y[ARM]):.2f} deg)"
+            )
+        self.record("natural_release", t, y)
+        self.record("release", t, y)
+        return t, y
+
+    def torque_window(self) -> _TorqueWindow | None:
+        wrist = self.wrist
+        if isinstance(wrist, ActiveWrist):
+            termination = None if wrist.termination_deg is None else math.radians(wrist.termination_deg)
+            return _TorqueWindow(wrist.torque, math.radians(wrist.onset_deg), termination)
+        if isinstance(wrist, PassiveActiveWrist):
+            return _TorqueWindow(wrist.torque, math.radians(wrist.activation_deg), None)
+        return None
+
+    def impact_event(self, locked: bool, wrist_torque: Callable[[float], float]) -> Event:
+        return Event("impact", self.criterion_residual(locked, wrist_torque), self.criterion.direction)
+
+    def switch_on(self, window: _TorqueWindow, t: float, y: Vector) -> None:
+        window.on_since = t
+        self.record("wrist_torque_on", t, y)
+        rise = window.torque.rise_time_s
+        if rise is not None:
+            self.breakpoints = sorted({*self.breakpoints, t + rise})
+
+    def free_stage(self, t: float, y: Vector, window: _TorqueWindow | None, y0: Vector) -> SwingResult:
+        if self.criterion.name == "vertical" and self.model.club_angle(y[: self.n]) >= 1.5 * math.pi:
+            raise ImpactNotReached(
+                f"the release at arm angle {math.degrees(y[ARM]):.2f} deg comes after the shaft "
+                "passed vertical: release too late for the vertical criterion"
+            )
+        if window is not None:
+            if window.termination is not None and y[ARM] >= window.termination:
+                window.finished = True
+            elif window.onset is not None and y[ARM] >= window.onset:
+                self.switch_on(window, t, y)
+        while True:
+            wrist_torque = _zero if window is None else window.frozen()
+            events = [self.impact_event(False, wrist_torque)]
+            if window is not None and not window.finished:
+                if window.on_since is None and window.onset is not None:
+                    events.append(self.arm_angle_event("wrist_torque_on", window.onset))
+                elif window.on_since is not None and window.termination is not None:
+                    events.append(self.arm_angle_event("wrist_torque_off", window.termination))
+            segment = self.advance(t, y, False, wrist_torque, events)
+            t, y = segment.t1, segment.y1
+            if segment.event == "impact":
+                self.record("impact", t, y)
+                return SwingResult.build(
+                    self.model, self.wrist, self.shoulder, self.criterion, self.segments, self.events, y0, t, y
+                )
+            if segment.event == "wrist_torque_on" and window is not None:
+                self.switch_on(window, t, y)
+                continue
+            if segment.event == "wrist_torque_off" and window is not None:
+                window.finished = True
+                self.record("wrist_torque_off", t, y)
+                continue
+            raise ImpactNotReached(
+                f"no impact by the {self.criterion.name} criterion ({self.criterion.description}) "
+                f"before t = {t:.3f} s, arm angle {math.degrees(y[ARM]):.2f} deg"
+            )
+
+
+def _zero(t: float) -> float:
+    return 0.0
+
+
+def simulate_swing(
+    model: SwingModel,
+    wrist: WristAction = NaturalRelease(),
+    shoulder: TorqueProfile | str | float | None = None,
+    criterion: str | Criterion = "maximum",
+    tolerances: Tolerances = Tolerances(),
+    t_max: float = 3.0,
+) -> SwingResult:
+    """Simulate one downswing of ``model`` to impact.
+
+    ``shoulder`` is a torque profile, a spec string (``"110"``,
+    ``"ramp:110:0.110"``, ``"trapezoid:10:0.148:0.05:0.346"``), a number in
+    N m, or None for the set-up's default.  Impact is looked for once the
+    wrist is free.  Raises a
+    :class:`~golfswing.errors.SwingError` subclass when impact cannot be
+    reached.
+    """
+    if shoulder is None:
+        shoulder = parse_torque_spec(model.params.setup.shoulder_torque)
+    elif isinstance(shoulder, str):
+        shoulder = parse_torque_spec(shoulder)
+    elif isinstance(shoulder, (int, float)):
+        shoulder = parse_torque_spec(repr(float(shoulder)))
+    run = _Run(model, wrist, shoulder, get_criterion(criterion), tolerances, t_max)
+    return run.run()
