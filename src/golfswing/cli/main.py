@@ -21,9 +21,10 @@ def cli() -> None:
 
 
 def _register() -> None:
-    from golfswing.cli import presets, simulate
+    from golfswing.cli import presets, reproduce, simulate
 
-    for module in (simulate, presets):
+    # Each command module registers itself; add new modules to this tuple.
+    for module in (simulate, presets, reproduce):
         module.register(cli)
 
 

@@ -1,0 +1,154 @@
+"""A chapter's reproduction: our numbers beside the dissertation's, figures, tables.
+
+Each chapter module (``ch2`` ... ``ch5``) exposes ``run(out_dir, progress)``
+returning a :class:`ChapterReport`; :meth:`ChapterReport.write` puts the
+tables (CSV and Markdown), the comparison table and ``report.md`` in
+``out_dir``.  Figures are written by the chapter as PNG files in ``out_dir``
+and listed here with their captions.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from golfswing.io import atomic_write, atomic_write_text
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """One number (or finding) the dissertation reports, and ours.
+
+    ``tolerance`` is the accepted relative difference for numbers; for
+    findings (strings, orderings) set ``agrees`` instead.
+    """
+
+    quantity: str
+    dissertation: float | str
+    ours: float | str
+    unit: str = ""
+    tolerance: float | None = None
+    agrees: bool | None = None
+    note: str = ""
+
+    @property
+    def relative_difference(self) -> float | None:
+        if isinstance(self.dissertation, str) or isinstance(self.ours, str):
+            return None
+        if self.dissertation == 0:
+            return None if self.ours == 0 else math.inf
+        return (float(self.ours) - float(self.dissertation)) / abs(float(self.dissertation))
+
+    @property
+    def within_tolerance(self) -> bool | None:
+        if self.agrees is not None:
+            return self.agrees
+        rel = self.relative_difference
+        if rel is None or self.tolerance is None:
+            return None
+        return abs(rel) <= self.tolerance
+
+    def row(self) -> dict[str, object]:
+        rel = self.relative_difference
+        return {
+            "quantity": self.quantity,
+            "dissertation": self.dissertation,
+            "ours": self.ours,
+            "unit": self.unit,
+            "relative_difference": rel,
+            "tolerance": self.tolerance,
+            "within_tolerance": self.within_tolerance,
+            "note": self.note,
+        }
+
+
+@dataclass(frozen=True)
+class Figure:
+    """A PNG the chapter wrote into its output folder."""
+
+    filename: str
+    caption: str
+
+
+@dataclass
+class ChapterReport:
+    """Everything a chapter's reproduction produced."""
+
+    chapter: str
+    title: str
+    comparisons: list[Comparison] = field(default_factory=list)
+    figures: list[Figure] = field(default_factory=list)
+    tables: dict[str, pd.DataFrame] = field(default_factory=dict)
+    decisions: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+    def comparison_frame(self) -> pd.DataFrame:
+        import pandas as pd
+
+        return pd.DataFrame([c.row() for c in self.comparisons])
+
+    def markdown(self) -> str:
+        lines = [f"# {self.chapter}: {self.title}", ""]
+        if self.comparisons:
+            lines += ["## The dissertation's numbers beside ours", ""]
+            lines += ["| quantity | dissertation | ours | unit | rel. diff | within tol. | note |"]
+            lines += ["| --- | --- | --- | --- | --- | --- | --- |"]
+            for c in self.comparisons:
+                rel = c.relative_difference
+                rel_text = "" if rel is None else f"{100 * rel:+.3f} %"
+                ok = {True: "yes", False: "**no**", None: ""}[c.within_tolerance]
+                if c.tolerance is not None:
+                    ok += f" (±{100 * c.tolerance:g} %)"
+                lines.append(
+                    f"| {c.quantity} | {_fmt(c.dissertation)} | {_fmt(c.ours)} | {c.unit} | "
+                    f"{rel_text} | {ok} | {c.note} |"
+                )
+            lines.append("")
+        if self.figures:
+            lines += ["## Figures", ""]
+            for fig in self.figures:
+                lines += [f"![{fig.caption}]({fig.filename})", "", f"*{fig.caption}*", ""]
+        if self.tables:
+            lines += ["## Tables", ""]
+            for name, table in self.tables.items():
+                lines += [f"### {name}", "", f"[{name}.csv]({name}.csv)", "", _markdown_table(table), ""]
+        if self.decisions:
+            lines += ["## Modelling decisions", ""] + [f"- {d}" for d in self.decisions] + [""]
+        if self.notes:
+            lines += ["## Notes", ""] + [f"- {n}" for n in self.notes] + [""]
+        return "\n".join(lines)
+
+    def write(self, out_dir: str | Path) -> Path:
+        """Write tables (CSV, Parquet, Markdown), comparisons and report.md; return report.md."""
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        for name, table in self.tables.items():
+            atomic_write(out / f"{name}.csv", lambda tmp, t=table: t.to_csv(tmp, index=False))
+            atomic_write(out / f"{name}.parquet", lambda tmp, t=table: t.to_parquet(tmp, index=False))
+            atomic_write_text(out / f"{name}.md", _markdown_table(table) + "\n")
+        frame = self.comparison_frame()
+        if len(frame):
+            atomic_write(out / "comparison.csv", lambda tmp: frame.to_csv(tmp, index=False))
+        atomic_write_text(out / "comparison.json", json.dumps([c.row() for c in self.comparisons], default=str))
+        return atomic_write_text(out / "report.md", self.markdown())
+
+
+def _fmt(value: object) -> str:
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return str(value)
+
+
+def _markdown_table(table: pd.DataFrame, max_rows: int = 60) -> str:
+    shown = table.head(max_rows)
+    header = "| " + " | ".join(str(c) for c in shown.columns) + " |"
+    rule = "| " + " | ".join("---" for _ in shown.columns) + " |"
+    body = ["| " + " | ".join(_fmt(v) for v in row) + " |" for row in shown.itertuples(index=False)]
+    more = [f"\n({len(table) - max_rows} more rows in the CSV)"] if len(table) > max_rows else []
+    return "\n".join([header, rule, *body, *more])
