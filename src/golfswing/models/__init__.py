@@ -7,10 +7,12 @@ turns those parameters into equations; :func:`build_model` dispatches on it.
 from __future__ import annotations
 
 from golfswing.models.base import SwingModel
+from golfswing.models.normalized import NormalizedDoublePendulum, UniformDoublePendulum
 from golfswing.models.rigid import RigidDoublePendulum
 from golfswing.params.base import ParameterSet
 
 MODEL_TYPES: dict[str, type[SwingModel]] = {"rigid": RigidDoublePendulum}
+MODEL_TYPES["normalized"] = NormalizedDoublePendulum  # scaled units (eqs 4-3, 4-4), see simulate_normalized
 
 
 def build_model(params: ParameterSet) -> SwingModel:
@@ -18,4 +20,11 @@ def build_model(params: ParameterSet) -> SwingModel:
     return MODEL_TYPES[params.model](params)  # type: ignore[call-arg]
 
 
-__all__ = ["MODEL_TYPES", "RigidDoublePendulum", "SwingModel", "build_model"]
+__all__ = [
+    "MODEL_TYPES",
+    "NormalizedDoublePendulum",
+    "RigidDoublePendulum",
+    "SwingModel",
+    "UniformDoublePendulum",
+    "build_model",
+]

@@ -1,0 +1,188 @@
+"""Parameters of the normalized double pendulum (Chapter 4, eqs 4-1..4-4).
+
+The arm is a uniform rod; the club is a uniform shaft of mass m2/3 with a
+point-mass head of 2 m2/3 at its end; there is no gravity.  Four numbers
+describe the golfer and club (m1, a1, m2, a2), two the drive (G1 and the
+wrist-torque ratio k), and the swing depends on them only through
+
+    k1 = a2 / a1,   k2 = m2 / m1,   k = G2 / G1   and   G = G1 / (m1 a1^2)
+
+(G sets the time scale 1/sqrt(G) and nothing else).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from golfswing.params.base import ParameterSet
+from golfswing.params.rigid import RigidArm, RigidClub, RigidParams, SwingSetup
+from golfswing.params.schema import quantity, validate_section
+
+HEAD_FRACTION = 2.0 / 3.0
+"""Share of the club's mass in the head point mass (m_h = 2 m2 / 3, Chapter 4)."""
+
+
+@dataclass(frozen=True)
+class UniformArm:
+    """The arm: a uniform rod pivoting at the shoulder."""
+
+    mass_kg: float = quantity("m1, mass of the arm (uniform rod)")
+    length_m: float = quantity("a1, shoulder to wrist")
+
+    def __post_init__(self) -> None:
+        validate_section(self, "arm")
+
+
+@dataclass(frozen=True)
+class ShaftHeadClub:
+    """The club: a uniform shaft of mass m2/3 and a head point mass 2 m2/3 at its end."""
+
+    mass_kg: float = quantity("m2, club mass: uniform shaft m2/3 plus head point mass 2 m2/3")
+    length_m: float = quantity("a2, wrist to club head")
+
+    def __post_init__(self) -> None:
+        validate_section(self, "club")
+
+    @property
+    def head_mass_kg(self) -> float:
+        """m_h = 2 m2 / 3 (kg)."""
+        return HEAD_FRACTION * self.mass_kg
+
+
+@dataclass(frozen=True)
+class NormalizedSetup:
+    """Initial state and drive: constant shoulder torque G1, wrist torque G2 = k G1 after release."""
+
+    arm_angle_deg: float = quantity("theta1(0), arm angle from +X", bound="any", default=90.0)
+    wrist_angle_deg: float = quantity("theta2(0), club angle relative to the arm", bound="any", default=-90.0)
+    arm_rate_rad_s: float = quantity("theta1'(0)", bound="any", default=0.0)
+    wrist_rate_rad_s: float = quantity("theta2'(0)", bound="any", default=0.0)
+    shoulder_torque_Nm: float = quantity("G1, constant shoulder torque", default=100.0)
+    wrist_torque_ratio: float = quantity(
+        "k = G2/G1, wrist torque from the natural release on (0: free wrist)", bound="any", default=0.0
+    )
+
+    def __post_init__(self) -> None:
+        validate_section(self, "setup")
+
+    @property
+    def shoulder_torque(self) -> str:
+        """The shoulder torque in the scaled units of eqs 4-3, 4-4 (G1 is the unit): always ``"1"``.
+
+        This is what the phase machine applies when it is handed the scaled
+        model without an explicit shoulder torque.
+        """
+        return "1"
+
+
+@dataclass(frozen=True)
+class NormalizedParams(ParameterSet):
+    """Golfer (uniform arm), club (shaft plus head) and drive of Chapter 4."""
+
+    model = "normalized"
+    arm: UniformArm
+    club: ShaftHeadClub
+    setup: NormalizedSetup
+
+    @classmethod
+    def golfer(
+        cls,
+        arm_mass_kg: float,
+        arm_length_m: float,
+        club_mass_kg: float,
+        club_length_m: float,
+        shoulder_torque_Nm: float = 100.0,
+        wrist_torque_ratio: float = 0.0,
+        *,
+        arm_angle_deg: float = 90.0,
+        wrist_angle_deg: float = -90.0,
+    ) -> NormalizedParams:
+        """A golfer and club starting at rest (the set-up of Chapter 4 unless angles are given)."""
+        return cls(
+            UniformArm(arm_mass_kg, arm_length_m),
+            ShaftHeadClub(club_mass_kg, club_length_m),
+            NormalizedSetup(
+                arm_angle_deg=arm_angle_deg,
+                wrist_angle_deg=wrist_angle_deg,
+                shoulder_torque_Nm=shoulder_torque_Nm,
+                wrist_torque_ratio=wrist_torque_ratio,
+            ),
+        )
+
+    # -- the normalized parameters of eqs 4-3, 4-4 ---------------------
+    @property
+    def k1(self) -> float:
+        """k1 = a2 / a1, club length over arm length."""
+        return self.club.length_m / self.arm.length_m
+
+    @property
+    def k2(self) -> float:
+        """k2 = m2 / m1, club mass over arm mass."""
+        return self.club.mass_kg / self.arm.mass_kg
+
+    @property
+    def k(self) -> float:
+        """k = G2 / G1, wrist torque over shoulder torque."""
+        return self.setup.wrist_torque_ratio
+
+    @property
+    def G(self) -> float:
+        """G = G1 / (m1 a1^2) (1/s^2); the scaled time is p = sqrt(G) t."""
+        return self.setup.shoulder_torque_Nm / (self.arm.mass_kg * self.arm.length_m**2)
+
+    @property
+    def time_scale_s(self) -> float:
+        """1 / sqrt(G) (s): one unit of scaled time p in seconds."""
+        return 1.0 / math.sqrt(self.G)
+
+    @property
+    def wrist_torque_Nm(self) -> float:
+        """G2 = k G1 (N m), applied from the natural release on."""
+        return self.k * self.setup.shoulder_torque_Nm
+
+    def to_rigid(self) -> RigidParams:
+        """The same bodies as the Chapter 2 rigid model with no gravity (eqs 4-1, 4-2 in SI units).
+
+        Uniform arm: l1 = a1/2, I = m1 a1^2/3.  Club: first moment about the
+        wrist m2 (a2/6 + 2 a2/3) = 5 m2 a2/6, second moment m2 a2^2/9 +
+        2 m2 a2^2/3 = 7 m2 a2^2/9, hence l2 = 5 a2/6 and J = m2 a2^2/12.
+        """
+        a1, m1 = self.arm.length_m, self.arm.mass_kg
+        a2, m2 = self.club.length_m, self.club.mass_kg
+        s = self.setup
+        return RigidParams(
+            RigidArm(
+                mass_kg=m1, length_m=a1, com_from_shoulder_m=a1 / 2.0, inertia_about_shoulder_kg_m2=m1 * a1**2 / 3.0
+            ),
+            RigidClub(
+                mass_kg=m2,
+                length_m=a2,
+                com_from_wrist_m=5.0 * a2 / 6.0,
+                inertia_about_com_kg_m2=m2 * a2**2 / 12.0,
+                head_mass_kg=self.club.head_mass_kg,
+            ),
+            SwingSetup(
+                plane_inclination_deg=0.0,
+                gravity_m_s2=0.0,
+                arm_angle_deg=s.arm_angle_deg,
+                wrist_angle_deg=s.wrist_angle_deg,
+                arm_rate_rad_s=s.arm_rate_rad_s,
+                wrist_rate_rad_s=s.wrist_rate_rad_s,
+                shoulder_torque=repr(s.shoulder_torque_Nm),
+            ),
+        )
+
+    def describe(self) -> dict[str, float]:
+        """The physical and the normalized parameters as a flat mapping (JSON ``params`` blocks)."""
+        return {
+            "arm_mass_kg": self.arm.mass_kg,
+            "arm_length_m": self.arm.length_m,
+            "club_mass_kg": self.club.mass_kg,
+            "club_length_m": self.club.length_m,
+            "shoulder_torque_Nm": self.setup.shoulder_torque_Nm,
+            "wrist_torque_ratio": self.k,
+            "k1": self.k1,
+            "k2": self.k2,
+            "G": self.G,
+        }
