@@ -22,11 +22,15 @@ from golfswing.actuation import (
     make_wrist_action,
     parse_torque_spec,
 )
+from golfswing.analysis.scaling import ScalingNotApplicable, predict_swing
 from golfswing.api import resolve_params, simulate
 from golfswing.errors import GolfswingError, ParameterError, SwingError
 from golfswing.models import RigidDoublePendulum, build_model
 from golfswing.params import load_params, load_preset, preset_names, preset_toml
+from golfswing.params.normalized import NormalizedParams
+from golfswing.scaling_api import scale_golfers
 from golfswing.simulation import SwingResult, Tolerances, simulate_swing
+from golfswing.simulation.normalized import NormalizedSwingResult, simulate_normalized
 
 __version__ = "0.1.0"
 
@@ -36,12 +40,15 @@ __all__ = [
     "FunctionProfile",
     "GolfswingError",
     "NaturalRelease",
+    "NormalizedParams",
+    "NormalizedSwingResult",
     "ParameterError",
     "PassiveActiveWrist",
     "PassiveWrist",
     "PiecewiseLinear",
     "Ramp",
     "RigidDoublePendulum",
+    "ScalingNotApplicable",
     "SwingError",
     "SwingResult",
     "Tolerances",
@@ -52,9 +59,12 @@ __all__ = [
     "load_preset",
     "make_wrist_action",
     "parse_torque_spec",
+    "predict_swing",
     "preset_names",
     "preset_toml",
     "resolve_params",
+    "scale_golfers",
     "simulate",
+    "simulate_normalized",
     "simulate_swing",
 ]

@@ -10,6 +10,7 @@ from golfswing.analysis.criteria import Criterion
 from golfswing.errors import ParameterError
 from golfswing.models import build_model
 from golfswing.params.base import ParameterSet, load_params
+from golfswing.params.normalized import NormalizedParams
 from golfswing.params.presets import load_preset
 from golfswing.simulation.integrate import Tolerances
 from golfswing.simulation.result import SwingResult
@@ -42,5 +43,10 @@ def simulate(
     >>> round(simulate(preset="lampsa-driver").head_speed, 1)
     47.1
     """
-    model = build_model(resolve_params(params, preset))
+    resolved = resolve_params(params, preset)
+    if isinstance(resolved, NormalizedParams):  # solved in scaled time, returned in SI units (Chapter 4)
+        from golfswing.simulation.normalized import simulate_normalized
+
+        return simulate_normalized(resolved, wrist=wrist, shoulder=shoulder, criterion=criterion, tolerances=tolerances)
+    model = build_model(resolved)
     return simulate_swing(model, wrist, shoulder, criterion, tolerances)

@@ -9,6 +9,7 @@ import click
 
 from golfswing.analysis.criteria import CRITERIA
 from golfswing.api import simulate as simulate_api
+from golfswing.cli.normalized import normalized_options, simulate_normalized_command, wants_normalized
 from golfswing.cli.options import (
     dumps,
     load_params_option,
@@ -20,6 +21,7 @@ from golfswing.cli.options import (
     wrist_options,
 )
 from golfswing.io import atomic_write
+from golfswing.models import MODEL_TYPES
 from golfswing.simulation.integrate import Tolerances
 from golfswing.simulation.result import SwingResult
 
@@ -42,10 +44,14 @@ def write_outputs(result: SwingResult, options: dict[str, Any]) -> None:
 @click.command()
 @params_options
 @click.option(
-    "--model", type=click.Choice(["rigid"]), default=None, help="Model family; default: the one the parameters are for."
+    "--model",
+    type=click.Choice(sorted(MODEL_TYPES)),
+    default=None,
+    help="Model family; default: the one the parameters are for.",
 )
 @wrist_options
 @shoulder_options
+@normalized_options
 @click.option(
     "--criterion", type=click.Choice(list(CRITERIA)), default="maximum", show_default=True, help="Impact criterion."
 )
@@ -53,6 +59,8 @@ def write_outputs(result: SwingResult, options: dict[str, Any]) -> None:
 @output_options
 def simulate(**options: Any) -> None:
     """Simulate one downswing to impact and report head speed, ball position and energy."""
+    if wants_normalized(options):
+        return simulate_normalized_command(options, write_outputs)
     params = load_params_option(options["preset"], options["params_file"], default="lampsa-driver")
     if options["model"] is not None and options["model"] != params.model:
         raise click.UsageError(f"--model {options['model']}: the parameters are for the {params.model!r} model")

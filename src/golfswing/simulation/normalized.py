@@ -119,6 +119,7 @@ def _shoulder_torque(params: NormalizedParams, shoulder: TorqueProfile | str | f
     """The parameters with G1 replaced by ``shoulder`` (a constant only: G must be one number)."""
     if shoulder is None:
         return params
+    given = shoulder
     if isinstance(shoulder, str):
         shoulder = parse_torque_spec(shoulder)
     if isinstance(shoulder, (int, float)):
@@ -126,9 +127,10 @@ def _shoulder_torque(params: NormalizedParams, shoulder: TorqueProfile | str | f
     elif isinstance(shoulder, Constant):
         value = shoulder.torque_Nm
     else:
+        shown = given if isinstance(given, str) else shoulder.describe()
         raise ActuationError(
-            f"shoulder torque {shoulder.describe()}: the normalized model needs a constant G1 (N m), "
-            "so that G = G1 / (m1 a1^2) is one number"
+            f"shoulder torque {shown}: the normalized model needs a constant G1 in N m "
+            "(G = G1 / (m1 a1^2) must be one number)"
         )
     if not value > 0.0:
         raise ActuationError(f"shoulder torque {value!r} N m: the normalized model needs a positive G1")
