@@ -22,7 +22,9 @@ its switch comes before that criterion's impact on the parent swing.
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Iterable, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -220,6 +222,8 @@ class Chapter2Sweep:
 
     ``shoulder`` is a constant or ramp profile (default: the set-up's);
     ``wrist_slope_Nm_s`` ramps the positive wrist torque up instead of a step.
+    ``rtol``/``atol`` are the kernel's tolerances; ``workers`` threads share the
+    grid (default: one per core).
     """
 
     def __init__(
@@ -229,6 +233,7 @@ class Chapter2Sweep:
         wrist_slope_Nm_s: float | None = None,
         rtol: float = 1e-10,
         atol: float = 1e-10,
+        workers: int | None = None,
     ) -> None:
         if not isinstance(params, RigidParams):
             raise GolfswingError(f"sweeps: the Chapter 2 grid searches need rigid parameters, got {params.model!r}")
@@ -239,6 +244,7 @@ class Chapter2Sweep:
             shoulder = params.setup.shoulder_torque
         self.shoulder = parse_torque_spec(shoulder) if isinstance(shoulder, str) else shoulder
         self.slope = wrist_slope_Nm_s
+        self.workers = workers or min(os.cpu_count() or 1, 8)
         self.fast = FastRigidSwing.from_model(self.model, self.shoulder, rtol=rtol, atol=atol)
         self._locked: LockedRun | None = None
         self._nw: FreeRun | None = None
@@ -433,18 +439,33 @@ class Chapter2Sweep:
                 return max(len(self.releases(torque)), 1)
             return max(int(nw_end - angle), 1)
 
+        # Shared runs first (cached), so the work items only read them.
+        self.locked_table()
+        for torque in torques:
+            for r in self.releases(torque):
+                self.pw_run(r)
+
+        def one(item: tuple[str, float, int]) -> _Rows:
+            action, torque, angle = item
+            part = _Rows()
+            if action == "PW":
+                self.sweep_pw(torque, part)
+            elif action == "AW":
+                self.sweep_aw_onset(torque, angle, part)
+            else:
+                self.sweep_paw_release(torque, angle, part)
+            return part
+
         bar = _Progress(progress, sum(weight(w) for w in work), label)
+        # The kernel releases the GIL, so threads use every core; results are merged in order.
+        pool = ThreadPoolExecutor(max_workers=self.workers)
         try:
-            for item in work:
-                action, torque, angle = item
-                if action == "PW":
-                    self.sweep_pw(torque, rows)
-                elif action == "AW":
-                    self.sweep_aw_onset(torque, angle, rows)
-                else:
-                    self.sweep_paw_release(torque, angle, rows)
+            for item, part in zip(work, pool.map(one, work)):
+                rows.blocks += part.blocks
                 bar.update(weight(item))
         finally:
+            # Ctrl-C lands here: drop the queued items, nothing has been written
+            pool.shutdown(wait=True, cancel_futures=True)
             bar.close()
         grid = rows.frame(self.fast.coef)
         if "NW" not in actions:
