@@ -12,6 +12,7 @@ from pathlib import Path
 from golfswing.reproduction.report import ChapterReport, Comparison, Figure
 
 CHAPTERS: dict[str, str] = {}
+CHAPTERS["ch4"] = "golfswing.reproduction.ch4"
 
 
 def run_chapter(chapter: str, out_dir: str | Path, progress: bool = False) -> ChapterReport:
