@@ -33,6 +33,14 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from golfswing.actuation.profiles import TorqueProfile, parse_torque_spec
+from golfswing.actuation.wrist import (
+    ActiveWrist,
+    NaturalRelease,
+    PassiveActiveWrist,
+    PassiveWrist,
+    WristAction,
+    WristTorque,
+)
 from golfswing.errors import GolfswingError
 from golfswing.io import atomic_write
 from golfswing.models.rigid import RigidDoublePendulum
@@ -515,6 +523,7 @@ def impact_energy(model: RigidDoublePendulum, row: object) -> dict[str, float]:
     wrist = float(row.wrist_work_J)  # type: ignore[attr-defined]
     total = shoulder + wrist + gravity
     head = 0.5 * model.head_mass * float(row.head_speed_m_s) ** 2  # type: ignore[attr-defined]
+    head_total = 0.5 * model.head_mass * float(np.hypot(*model.head_velocity(q, qd))) ** 2
     initial = sum(model.kinetic_energies(q0, qd0).values())
     return {
         "total_work_J": total,
@@ -522,6 +531,49 @@ def impact_energy(model: RigidDoublePendulum, row: object) -> dict[str, float]:
         "arm_kinetic_J": kinetic["arm"],
         "club_kinetic_J": kinetic["club"],
         "head_kinetic_horizontal_J": head,
+        "head_kinetic_J": head_total,
         "efficiency": head / total,
         "energy_balance_residual_J": total - (kinetic["arm"] + kinetic["club"] - initial),
     }
+
+
+def wrist_action_of(row: pd.Series, wrist_slope_Nm_s: float | None = None) -> WristAction:
+    """The wrist action of a grid row, for a re-run with :func:`~golfswing.simulation.swing.simulate_swing`."""
+    action = str(row["action"])
+    torque = float(row["wrist_torque_Nm"])
+    if action == "NW":
+        return NaturalRelease()
+    if action == "PW":
+        return PassiveWrist(float(row["release_deg"]), torque)
+    wrist = WristTorque(torque, wrist_slope_Nm_s)
+    if action == "AW":
+        termination = row["termination_deg"]
+        return ActiveWrist(wrist, float(row["onset_deg"]), None if pd.isna(termination) else float(termination))
+    return PassiveActiveWrist(float(row["release_deg"]), wrist, float(row["onset_deg"]))
+
+
+def sweep(
+    params: RigidParams | str | Path | None = None,
+    *,
+    preset: str | None = None,
+    actions: Iterable[str] = ACTIONS,
+    torques: Sequence[float] = TORQUES_NM,
+    shoulder: TorqueProfile | str | None = None,
+    wrist_slope_Nm_s: float | None = None,
+    progress: bool = False,
+    rtol: float = 1e-10,
+) -> SweepResult:
+    """Run the Chapter 2 grid searches (what ``golfswing sweep`` calls).
+
+    >>> from golfswing.analysis.sweeps import sweep
+    >>> result = sweep(preset="lampsa-driver", actions=["PW"], torques=[15.0])
+    >>> int(result.optimum("PW", "maximum", 15.0)["release_deg"])
+    172
+    """
+    from golfswing.api import resolve_params
+
+    resolved = resolve_params(params, preset)
+    if not isinstance(resolved, RigidParams):
+        raise GolfswingError(f"sweep: the Chapter 2 grid searches need the rigid model, got {resolved.model!r}")
+    runner = Chapter2Sweep(resolved, shoulder=shoulder, wrist_slope_Nm_s=wrist_slope_Nm_s, rtol=rtol, atol=rtol)
+    return runner.run(actions=actions, torques=torques, progress=progress)

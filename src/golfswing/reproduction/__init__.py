@@ -12,6 +12,7 @@ from pathlib import Path
 from golfswing.reproduction.report import ChapterReport, Comparison, Figure
 
 CHAPTERS: dict[str, str] = {}
+CHAPTERS["ch2"] = "golfswing.reproduction.ch2"
 CHAPTERS["ch4"] = "golfswing.reproduction.ch4"
 
 
