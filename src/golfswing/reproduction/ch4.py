@@ -113,7 +113,7 @@ def sweep_group(kind: str, grid: Sequence[float], progress: bool) -> tuple[pd.Da
     """Every golfer of group ``kind`` at every ratio; also the worst scaling-law error against direct solves."""
     rows, worst = [], 0.0
     members = group_a if kind == "A" else group_b
-    ratio = "k1" if kind == "A" else "k2"
+    ratio = "length_ratio" if kind == "A" else "mass_ratio"  # the nominal grid value, shared by the group
     for value in _progress(grid, progress, f"group {kind}"):
         golfers = members(value)
         swings = [solve(g.params) for g in golfers]
@@ -142,6 +142,14 @@ def _spread(values: Iterable[float]) -> float:
 
 def _increasing(frame: pd.DataFrame, x: str, y: str) -> bool:
     return all(bool(np.all(np.diff(g.sort_values(x)[y].to_numpy()) > 0)) for _, g in frame.groupby("golfer"))
+
+
+def _members(frame: pd.DataFrame, ratio: str) -> list[pd.DataFrame]:
+    """The three golfers at each ratio of a sweep (checked, so a spread is never taken over one golfer)."""
+    groups = [g for _, g in frame.groupby(ratio)]
+    if any(len(g) != 3 for g in groups):
+        raise AssertionError(f"sweep over {ratio}: expected three golfers at every ratio")
+    return groups
 
 
 def _decreasing(values: Sequence[float]) -> bool:
@@ -296,21 +304,21 @@ def run(out_dir: Path, progress: bool = False) -> ChapterReport:
 
     # -- figures --
     plots = [
-        ("fig4-1_impact_time_vs_length_ratio.png", sweep_a, "k1", "impact_time_s", "impact time (s)",
+        ("fig4-1_impact_time_vs_length_ratio.png", sweep_a, "length_ratio", "impact_time_s", "impact time (s)",
          "Figure 4-1: impact time, group A (arm 5 kg, club 0.36 kg)"),
-        ("fig4-2_impact_time_vs_mass_ratio.png", sweep_b, "k2", "impact_time_s", "impact time (s)",
+        ("fig4-2_impact_time_vs_mass_ratio.png", sweep_b, "mass_ratio", "impact_time_s", "impact time (s)",
          "Figure 4-2: impact time, group B (arm 0.60 m, club 1.11 m)"),
-        ("fig4-4_club_position_vs_length_ratio.png", sweep_a, "k1", "club_position_deg", "club position θ (deg)",
+        ("fig4-4_club_position_vs_length_ratio.png", sweep_a, "length_ratio", "club_position_deg", "θ (deg)",
          "Figure 4-4: club position at impact, group A"),
-        ("fig4-5_club_position_vs_mass_ratio.png", sweep_b, "k2", "club_position_deg", "club position θ (deg)",
+        ("fig4-5_club_position_vs_mass_ratio.png", sweep_b, "mass_ratio", "club_position_deg", "θ (deg)",
          "Figure 4-5: club position at impact, group B"),
-        ("fig4-6_head_speed_vs_length_ratio.png", sweep_a, "k1", "head_speed_m_s", "v_h at impact (m/s)",
+        ("fig4-6_head_speed_vs_length_ratio.png", sweep_a, "length_ratio", "head_speed_m_s", "v_h at impact (m/s)",
          "Figure 4-6: horizontal head speed at impact, group A"),
-        ("fig4-7_head_speed_vs_mass_ratio.png", sweep_b, "k2", "head_speed_m_s", "v_h at impact (m/s)",
+        ("fig4-7_head_speed_vs_mass_ratio.png", sweep_b, "mass_ratio", "head_speed_m_s", "v_h at impact (m/s)",
          "Figure 4-7: horizontal head speed at impact, group B"),
     ]  # fmt: skip
     for filename, frame, x, y, ylabel, title in plots:
-        xlabel = "length ratio k1 = a2/a1" if x == "k1" else "mass ratio k2 = m2/m1"
+        xlabel = "length ratio k1 = a2/a1" if x == "length_ratio" else "mass ratio k2 = m2/m1"
         _plot_groups(frame, x, y, xlabel, ylabel, title, out / filename)
         report.figures.append(Figure(filename, title))
     _plot_club_position(swings["B1"], out / "fig4-3_club_position_definition.png")
@@ -327,24 +335,24 @@ def run(out_dir: Path, progress: bool = False) -> ChapterReport:
     c.append(Comparison("group A: k2 = m2/m1", 0.072, head.loc[0, "k2"], tolerance=1e-12))
     c.append(Comparison("group B: k1 = a2/a1", 1.85, head.loc[3, "k1"], tolerance=1e-12))
     c.append(_finding("Fig 4-1: impact time grows with the length ratio (each of A1..A3)", "grows",
-                      _increasing(sweep_a, "k1", "impact_time_s")))  # fmt: skip
+                      _increasing(sweep_a, "length_ratio", "impact_time_s")))  # fmt: skip
     c.append(_finding("Fig 4-2: impact time grows with the mass ratio (each of B1..B3)", "grows",
-                      _increasing(sweep_b, "k2", "impact_time_s")))  # fmt: skip
-    spread_pos_a = max(np.ptp(g["club_position_deg"].to_numpy()) for _, g in sweep_a.groupby("k1"))
-    spread_pos_b = max(np.ptp(g["club_position_deg"].to_numpy()) for _, g in sweep_b.groupby("k2"))
+                      _increasing(sweep_b, "mass_ratio", "impact_time_s")))  # fmt: skip
+    spread_pos_a = max(np.ptp(g["club_position_deg"].to_numpy()) for g in _members(sweep_a, "length_ratio"))
+    spread_pos_b = max(np.ptp(g["club_position_deg"].to_numpy()) for g in _members(sweep_b, "mass_ratio"))
     c.append(Comparison("Fig 4-4: equal k1 gives equal club position (A1..A3)", "equal",
                         f"max spread {spread_pos_a:.1e} deg", agrees=spread_pos_a < 1e-7,
                         note="spread over golfers at each k1"))  # fmt: skip
     c.append(Comparison("Fig 4-5: equal k2 gives equal club position (B1..B3)", "equal",
                         f"max spread {spread_pos_b:.1e} deg", agrees=spread_pos_b < 1e-7,
                         note="spread over golfers at each k2"))  # fmt: skip
-    spread_v_a = max(_spread(g["head_speed_m_s"]) for _, g in sweep_a.groupby("k1"))
+    spread_v_a = max(_spread(g["head_speed_m_s"]) for g in _members(sweep_a, "length_ratio"))
     c.append(Comparison("Fig 4-6 / eq 4-12: equal k1 gives equal head speed (A1..A3)", "equal",
                         f"max relative spread {spread_v_a:.1e}", agrees=spread_v_a < EQUAL_TOLERANCE))  # fmt: skip
     c.append(_finding("Fig 4-6: head speed grows with the length ratio", "grows",
-                      _increasing(sweep_a, "k1", "head_speed_m_s")))  # fmt: skip
+                      _increasing(sweep_a, "length_ratio", "head_speed_m_s")))  # fmt: skip
     ordered = all(
-        _decreasing(g.sort_values("arm_mass_kg")["head_speed_m_s"].to_list()) for _, g in sweep_b.groupby("k2")
+        _decreasing(g.sort_values("arm_mass_kg")["head_speed_m_s"].to_list()) for g in _members(sweep_b, "mass_ratio")
     )
     c.append(Comparison("Fig 4-7: equal k2 gives different head speeds (B1 > B2 > B3)", "different",
                         "B1 > B2 > B3 at every k2" if ordered else "not ordered", agrees=ordered))  # fmt: skip
