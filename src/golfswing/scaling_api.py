@@ -157,7 +157,7 @@ def scale_golfers(
     target differs from the source in k1, k2, k or the initial state.
 
     >>> report = scale_golfers("5,0.56,0.36,1.036", ["5,0.74,0.36,1.369"])
-    >>> abs(report.predictions[0].head_speed - report.source.head_speed) < 1e-9
+    >>> bool(abs(report.predictions[0].head_speed - report.source.head_speed) < 1e-9)
     True
     """
     source_params = resolve_golfer(source, "--from")

@@ -157,7 +157,7 @@ def simulate_normalized(
 
     >>> from golfswing.params import NormalizedParams
     >>> swing = simulate_normalized(NormalizedParams.golfer(5.0, 0.6, 0.36, 1.11))
-    >>> round(swing.head_speed, 2), round(swing.normalized_params.k1, 2)
+    >>> round(float(swing.head_speed), 2), round(swing.normalized_params.k1, 2)
     (43.42, 1.85)
     """
     if wrist is not None and not isinstance(wrist, NaturalRelease):
