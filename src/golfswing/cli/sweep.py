@@ -4,14 +4,15 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import click
 
-from golfswing.analysis.sweeps import TORQUES_NM, SweepResult, sweep, wrist_action_of
 from golfswing.cli.options import dumps, load_params_option, params_options
 from golfswing.io import atomic_write
-from golfswing.simulation.swing import simulate_swing
+
+if TYPE_CHECKING:
+    from golfswing.analysis.sweeps import SweepResult
 
 OPTIMUM_KEYS = (
     "release_deg",
@@ -27,6 +28,9 @@ OPTIMUM_KEYS = (
 
 def optimum_summary(result: SweepResult, action: str, criterion: str, torque: float | None) -> dict[str, Any]:
     """The optimum's angles plus the reference solver's simulate-style blocks for the same swing."""
+    from golfswing.analysis.sweeps import wrist_action_of
+    from golfswing.simulation.swing import simulate_swing
+
     row = result.optimum(action, criterion, torque)
     grid = result.grid
     mask = (grid["action"] == action) & (grid["criterion"] == criterion)
@@ -82,6 +86,9 @@ def optimum_summary(result: SweepResult, action: str, criterion: str, torque: fl
 @click.option("--quiet", is_flag=True, help="No progress bar.")
 def sweep_command(**options: Any) -> None:
     """Grid-search the best wrist timing of one action (Chapter 2) and re-simulate the optimum."""
+    # imported here: the compiled kernel is not needed by the other commands
+    from golfswing.analysis.sweeps import TORQUES_NM, sweep
+
     params = load_params_option(options["preset"], options["params_file"], default="lampsa-driver")
     action = options["action"].upper()
     torques = list(options["torques"]) or list(TORQUES_NM)

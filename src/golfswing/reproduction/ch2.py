@@ -508,7 +508,9 @@ def compare(
 
     # Table 2-4
     for name in PARAMETER_NAMES:
-        variant = next(v for v in sens["variant"].unique() if v.startswith(f"{name} "))
+        variant = next((v for v in sens["variant"].unique() if v.startswith(f"{name} ")), None)
+        if variant is None:
+            continue
         sub = sens[sens["variant"] == variant].set_index("action")
         for k, action in enumerate(ACTIONS):
             _num(
