@@ -85,6 +85,7 @@ TABLE_2_4_BALL_MM = {
 SPEED_DIFF_TOL = 0.0001  # m/s: one unit of the last digit Table 2-4 prints
 BALL_DIFF_TOL_MM = 1.0  # mm, likewise
 ENERGY_TOL_REL = 0.003  # Table 2-2: its own K4 column scatters by ~0.2 % about m_head v_h^2 / 2
+ENERGY_TOL_J = 0.5  # ... and at least the 0.5 J REFERENCE.md accepts for NW
 ENERGY_DIFF_TOL_J = 0.15
 _PW_RELEASE_NOTE = (
     "the text's +1.4 % for PW is the release at 172 deg (the last below the 15 N m limit, 172.66 deg), which we use; "
@@ -96,8 +97,8 @@ ENERGY_NOTES = {
     ("Table 2-2", "PAW", "head"): "260.3 J is not m_head v_h^2 / 2 of the text's own 50.3454 m/s (259.8 J at 0.205 kg)",
     ("Table 2-3", "PW", "total"): "the dissertation's 0.71 J is its 0.19 J shoulder plus 0.52 J gravity difference",
     ("Table 2-3", "PW", "gravity"): (
-        "0.52 J would need the club to drop ~0.2 m between the two impacts, which are 0.1 ms and 8 mm apart; "
-        "NW's is -0.01 J: most likely a slip in the dissertation"
+        "0.52 J would need the arm to turn ~4 deg between the two impacts; they are ~0.1 deg (5 mm of ball "
+        "position) apart, which gives -0.02 J, as NW's -0.01 J: most likely a slip in the dissertation"
     ),
 }
 
@@ -493,7 +494,7 @@ def compare(
             key = next(k for k, v in ENERGY_ROWS.items() if v[0] == row["quantity"])
             for action in ACTIONS:
                 value = reference[action][key]
-                accepted = tol if tol is not None else (ENERGY_TOL_REL * abs(value) if value else 0.05)
+                accepted = tol if tol is not None else max(ENERGY_TOL_REL * abs(value), ENERGY_TOL_J)
                 note = ENERGY_NOTES.get((name, action, key), "")
                 _num(report, f"{name}: {row['quantity']}, {action}", value, row[f"{action}_J"], "J", accepted, note)
     eta = {a: float(res.optimum(a, "maximum", None if a == "NW" else TABLE_T)["efficiency"]) for a in ACTIONS}
