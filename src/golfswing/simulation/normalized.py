@@ -39,7 +39,7 @@ SCALED_HORIZON = 60.0
 SolveIn = Literal["scaled", "physical"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)  # keyword-only: SwingResult may grow fields with defaults
 class NormalizedSwingResult(SwingResult):
     """A Chapter 4 swing in physical units, with its parameters and the scaled-time solve.
 
@@ -169,13 +169,25 @@ def simulate_normalized(
     criterion = get_criterion(criterion)
     if solve_in == "physical":
         g1 = params.setup.shoulder_torque_Nm
-        physical = simulate_swing(UniformDoublePendulum(params), _wrist_action(params, g1), g1, criterion, tolerances)
+        physical = simulate_swing(
+            UniformDoublePendulum(params),
+            wrist=_wrist_action(params, g1),
+            shoulder=g1,
+            criterion=criterion,
+            tolerances=tolerances,
+            t_max=SCALED_HORIZON * params.time_scale_s,
+        )
         return _wrap(physical, params, None)
     if solve_in != "scaled":
         raise SwingError(f"solve_in {solve_in!r}: expected 'scaled' or 'physical'")
     try:
         scaled = simulate_swing(
-            NormalizedDoublePendulum(params), _wrist_action(params, 1.0), 1.0, criterion, tolerances, SCALED_HORIZON
+            NormalizedDoublePendulum(params),
+            wrist=_wrist_action(params, 1.0),
+            shoulder=1.0,
+            criterion=criterion,
+            tolerances=tolerances,
+            t_max=SCALED_HORIZON,
         )
     except SwingError as exc:
         raise type(exc)(f"{exc} (times in the scaled time p = sqrt(G) t of eqs 4-3, 4-4)") from None
