@@ -2,7 +2,7 @@
 
 from golfswing.simulation.integrate import Event, Segment, Tolerances, integrate_segment
 from golfswing.simulation.result import Impact, SwingEvent, SwingResult
-from golfswing.simulation.swing import simulate_swing
+from golfswing.simulation.swing import simulate_free, simulate_swing
 
 __all__ = [
     "Event",
@@ -12,5 +12,6 @@ __all__ = [
     "SwingResult",
     "Tolerances",
     "integrate_segment",
+    "simulate_free",
     "simulate_swing",
 ]

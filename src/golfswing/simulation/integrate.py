@@ -76,10 +76,8 @@ def integrate_segment(
 
     When several events fall on the same instant the first in ``events`` wins.
     """
-    wrapped = []
-    for event in events:
-        fn = _as_scipy_event(event)
-        wrapped.append(fn)
+    y0 = np.asarray(y0, dtype=float)
+    wrapped = [_as_scipy_event(event, t0, y0) for event in events]
     solution = solve_ivp(
         rhs,
         (t0, t_end),
@@ -105,9 +103,21 @@ def integrate_segment(
     return Segment(t0, t1, np.asarray(y0, dtype=float), y1, solution.sol, fired, int(solution.nfev))
 
 
-def _as_scipy_event(event: Event) -> Callable[[float, Vector], float]:
-    def function(t: float, y: Vector) -> float:
-        return event.function(t, y)
+def _as_scipy_event(event: Event, t0: float, y0: Vector) -> Callable[[float, Vector], float]:
+    # An event that is exactly zero at the start (a rate starting from rest, an
+    # angle we just switched at) would be "found" at t0 itself.  Seen from t0 it
+    # is on the side it has to cross from, so report that side's sign there.
+    at_start = event.function(t0, y0)
+    if at_start == 0.0 and event.direction != 0:
+        before = -event.direction * np.finfo(float).tiny
+
+        def function(t: float, y: Vector) -> float:
+            return before if t == t0 else event.function(t, y)
+
+    else:
+
+        def function(t: float, y: Vector) -> float:
+            return event.function(t, y)
 
     function.terminal = True  # type: ignore[attr-defined]
     function.direction = event.direction  # type: ignore[attr-defined]

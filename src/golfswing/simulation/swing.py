@@ -38,6 +38,8 @@ from golfswing.simulation.integrate import Event, Segment, Tolerances, integrate
 from golfswing.simulation.result import Phase, SwingEvent, SwingResult
 
 TWO_PI = 2.0 * math.pi
+MAX_SEGMENTS = 10_000  # guards against a chattering switch
+FALL_BACK_DEG = 5.0  # a swing whose arm drifts back further than this never gets going
 
 
 @dataclass
@@ -106,6 +108,19 @@ class _Run:
     def arm_angle_event(self, name: str, angle: float) -> Event:
         return Event(name, lambda t, y: y[ARM] - angle, +1)
 
+    def arm_motion_events(self, t: float, y: Vector, rhs: Callable[[float, Vector], Vector]) -> list[Event]:
+        """While the arm moves forward, stop if it stalls; while it does not, if it falls back."""
+        n = self.n
+        rate = y[n + ARM]
+        # A rate within round-off of zero (just after the arm got going) counts as moving.
+        if rate > 0.0 or (rate >= -1e-9 and rhs(t, y)[n + ARM] > 0.0):
+            return [Event("arm_stalled", lambda t_, y_: y_[n + ARM], -1)]
+        floor = self.q0_arm - math.radians(FALL_BACK_DEG)
+        return [
+            Event("arm_starts", lambda t_, y_: y_[n + ARM], +1),
+            Event("arm_falls_back", lambda t_, y_: y_[ARM] - floor, -1),
+        ]
+
     def record(self, name: str, t: float, y: Vector) -> None:
         self.events.append(SwingEvent(name, t, math.degrees(y[ARM]), math.degrees(y[WRIST])))
 
@@ -114,23 +129,30 @@ class _Run:
         self, t: float, y: Vector, locked: bool, wrist_torque: Callable[[float], float], events: list[Event]
     ) -> Segment:
         """Integrate across time breakpoints until an event fires or t_max is reached."""
-        n = self.n
         rhs = self.rhs_factory(locked, wrist_torque)
-        common = [
-            Event("arm_stalled", lambda t_, y_: y_[n + ARM], -1),
-            Event("arm_limit", lambda t_, y_: y_[ARM] - (self.q0_arm + TWO_PI), +1),
-        ]
+        limit = Event("arm_limit", lambda t_, y_: y_[ARM] - (self.q0_arm + TWO_PI), +1)
         while True:
             later = [b for b in self.breakpoints if b > t + 1e-12]
             t_end = min([self.t_max, *later])
-            segment = integrate_segment(rhs, t, y, t_end, [*events, *common], self.tolerances)
+            segment = integrate_segment(
+                rhs, t, y, t_end, [*events, limit, *self.arm_motion_events(t, y, rhs)], self.tolerances
+            )
             self.segments.append(Phase(segment, locked, wrist_torque))
+            if len(self.segments) > MAX_SEGMENTS:
+                raise SwingError(f"the swing needs more than {MAX_SEGMENTS} restarts by t = {t:.4f} s: giving up")
             t, y = segment.t1, segment.y1
             if segment.event == "arm_stalled":
                 raise TorqueTooWeak(
                     f"the arm stops at t = {t:.4f} s, arm angle {math.degrees(y[ARM]):.2f} deg, "
                     "before impact: the shoulder torque is too weak for this swing"
                 )
+            if segment.event == "arm_falls_back":
+                raise TorqueTooWeak(
+                    f"the arm falls back {FALL_BACK_DEG:g} deg behind its start by t = {t:.4f} s: "
+                    "the shoulder torque is too weak to start the downswing"
+                )
+            if segment.event == "arm_starts":
+                continue
             if segment.event is not None:
                 return segment
             if t >= self.t_max or segment.event == "arm_limit":
@@ -148,9 +170,9 @@ class _Run:
         t, y = 0.0, y0.copy()
 
         qdd0, _ = model.accelerations(q0, qd0, self.shoulder(0.0), 0.0, True)
-        if qd0[ARM] <= 0.0 and qdd0[ARM] <= 0.0:
+        if qd0[ARM] <= 0.0 and qdd0[ARM] <= 0.0 and not self.breakpoints:
             raise TorqueTooWeak(
-                f"the shoulder torque {self.shoulder(0.0):.4g} N m cannot start the downswing "
+                f"the shoulder torque {self.shoulder(0.0):.4g} N m is too weak to start the downswing "
                 f"(initial arm acceleration {qdd0[ARM]:.4g} rad/s^2)"
             )
 
@@ -162,7 +184,8 @@ class _Run:
         wrist = self.wrist
         holding = self.holding_torque
         natural = Event("natural_release", holding, -1)
-        if holding(t, y) <= 0.0:
+        # strictly negative: a swing starting from rest with zero torque holds 0 and only then pushes
+        if holding(t, y) < 0.0:
             self.record("natural_release", t, y)
             natural_done = True
         else:
@@ -306,3 +329,26 @@ def simulate_swing(
         shoulder = parse_torque_spec(repr(float(shoulder)))
     run = _Run(model, wrist, shoulder, get_criterion(criterion), tolerances, t_max)
     return run.run()
+
+
+def simulate_free(
+    model: SwingModel,
+    duration_s: float,
+    shoulder: TorqueProfile | float = 0.0,
+    wrist_torque: Callable[[float], float] | float = 0.0,
+    tolerances: Tolerances = Tolerances(),
+) -> Segment:
+    """Integrate the free-wrist equations from the set-up's initial state for ``duration_s``.
+
+    No phases, no impact: a plain passive or driven double pendulum, for
+    checks and exploration.  The returned segment's state is
+    [q, q', shoulder work, wrist work, dissipated energy].
+    """
+    if isinstance(shoulder, (int, float)):
+        shoulder = parse_torque_spec(repr(float(shoulder)))
+    wrist_fn = (lambda t, v=float(wrist_torque): v) if isinstance(wrist_torque, (int, float)) else wrist_torque
+    run = _Run(model, NaturalRelease(), shoulder, get_criterion("maximum"), tolerances, duration_s)
+    run.n = model.n_dof
+    q0, qd0 = model.initial_state()
+    y0 = np.concatenate([q0, qd0, np.zeros(3)])
+    return integrate_segment(run.rhs_factory(False, wrist_fn), 0.0, y0, duration_s, [], tolerances)

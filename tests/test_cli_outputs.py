@@ -1,0 +1,43 @@
+"""The CLI's files: plot, CSV time history, presets listing; and the Python result object."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from golfswing import ActiveWrist, WristTorque, simulate
+
+
+def test_plot_and_csv_are_written(cli, tmp_path):
+    plot, csv = tmp_path / "swing.png", tmp_path / "swing.csv"
+    done = cli("simulate", "--wrist", "AW", "--wrist-torque", "15", "--onset-deg", "210",
+               "--plot", str(plot), "--csv", str(csv))  # fmt: skip
+    assert done.code == 0, done.stderr
+    assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    frame = pd.read_csv(csv)
+    assert {"time_s", "arm", "wrist_rate", "head_vx", "shoulder_torque", "wrist_torque"} <= set(frame.columns)
+    assert "head speed v_h" in done.stdout
+
+
+def test_presets_listing(cli):
+    done = cli("presets")
+    assert done.code == 0 and "lampsa-driver" in done.stdout
+
+
+def test_result_histories_are_consistent():
+    swing = simulate(preset="lampsa-driver", wrist=ActiveWrist(WristTorque(15.0), 210.0, 250.0))
+    frame = swing.to_pandas()
+    assert frame.index.is_monotonic_increasing
+    assert frame.index[-1] == pytest.approx(swing.impact.time_s)
+    assert frame["head_vx"].iloc[-1] == pytest.approx(swing.head_speed)
+    locked = frame[frame["locked"]]
+    assert np.allclose(locked["wrist_rate"], 0.0)
+    # wrist torque is 15 N m exactly between the switching angles, zero elsewhere after release
+    free = frame[~frame["locked"]]
+    inside = free[(free["arm_deg"] > 210.01) & (free["arm_deg"] < 249.99)]
+    outside = free[(free["arm_deg"] < 209.99) | (free["arm_deg"] > 250.01)]
+    assert np.allclose(inside["wrist_torque"], 15.0) and len(inside) > 10
+    assert np.allclose(outside["wrist_torque"], 0.0) and len(outside) > 10
+    text = swing.summary()
+    assert "ball position" in text and "efficiency" in text
