@@ -170,3 +170,17 @@ def test_normalized_swing_refuses_other_wrist_actions_and_torque_profiles():
         simulate_normalized(p, shoulder="ramp:100:0.1")
     stronger = simulate_normalized(p, shoulder=150.0).normalized_params
     assert math.isclose(stronger.G, 150.0 / (5.0 * 0.36), rel_tol=1e-12)
+
+
+@settings(max_examples=15, deadline=None)
+@given(masses, lengths, length_ratios, mass_ratios, torques)
+def test_natural_release_matches_the_closed_form(m1, a1, k1, k2, g1):
+    # Locked at theta2 = -90 deg from rest: theta1'' = 1/M11 is constant, the holding torque is
+    # M12 theta1'' - 5/3 k1 k2 (theta1 - theta1(0)) theta1'' with M12 = 7/9 k1^2 k2, so the wrist
+    # lets go after an arm travel of 7 k1 / 15 rad whatever k2, at p = sqrt(2 travel M11).
+    p = golfer(m1, a1, k1, k2, g1)
+    swing = simulate_normalized(p, tolerances=PRECISE)
+    travel = 7.0 * k1 / 15.0
+    assert swing.release.arm_angle_deg == pytest.approx(90.0 + math.degrees(travel), rel=1e-10)
+    m11 = 1.0 / 3.0 + (7.0 / 9.0 * k1**2 + 1.0) * k2
+    assert swing.release.time_s * math.sqrt(p.G) == pytest.approx(math.sqrt(2.0 * travel * m11), rel=1e-10)

@@ -406,6 +406,9 @@ def run(out_dir: Path, progress: bool = False) -> ChapterReport:
         "At equal k1, k2 and k the scaled solution theta(p) is common to all golfers; the head speed is "
         "a1 sqrt(G) times a function of the ratios, i.e. sqrt(G1/m1) times it, so at equal ratios it depends on "
         "the arm mass and not on the arm length (Figures 4-6, 4-7).",
+        f"Natural release: from rest at theta2 = -90 deg the wrist lets go after an arm travel of 7 k1/15 rad "
+        f"whatever k2 and G1 (closed form; ours for B1: "
+        f"{swings['B1'].release.arm_angle_deg - 90.0:.6f} deg vs {math.degrees(7 * 1.85 / 15):.6f} deg).",
         "The dissertation prints no numbers for Figures 4-1..4-9; the comparisons check its stated trends and the "
         "equations it derives, with our direct solves.",
     ]

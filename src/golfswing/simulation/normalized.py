@@ -89,12 +89,21 @@ class NormalizedSwingResult(SwingResult):
         return out
 
     def summary(self) -> str:
+        b = self.normalized_block()
         rows = [
-            (f"normalized: {key}", f"{value:.10g}" if isinstance(value, float) else str(value))
-            for key, value in self.normalized_block().items()
+            ("k1 = a2/a1, k2 = m2/m1", f"{b['k1']:.6g}, {b['k2']:.6g}", ""),
+            ("k = G2/G1", f"{b['k']:.6g}", ""),
+            ("G = G1/(m1 a1^2)", f"{b['G']:.6g}", "1/s^2"),
+            ("impact p = sqrt(G) t", f"{b['impact_p']:.6f}", ""),
+            ("v_h / (a1 sqrt(G))", f"{b['head_speed_scaled']:.6f}", ""),
+            ("ball X / a1", f"{b['ball_position_scaled']:.6f}", ""),
+            ("club position", f"{b['club_position_deg']:.4f}", "deg"),
+            ("solved in", f"{b['solved_in']} units", ""),
         ]
-        width = max(len(label) for label, _ in rows)
-        return super().summary() + "\n" + "\n".join(f"{label:<{width}}  {value}" for label, value in rows)
+        base = super().summary()
+        first = base.splitlines()[0]
+        width = max(len(first) - len(first[len("model") :].lstrip()) - 2, *(len(r[0]) for r in rows))
+        return base + "\n" + "\n".join(f"{label:<{width}}  {value} {unit}".rstrip() for label, value, unit in rows)
 
 
 def describe_wrist(params: NormalizedParams) -> dict[str, object]:
