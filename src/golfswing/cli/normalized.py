@@ -89,7 +89,9 @@ def params_from_options(options: dict[str, Any]) -> NormalizedParams:
         raise GolfswingError(f"{given}: only for --model {MODEL}, not --model {options['model']}")
     params = load_params_option(options.get("preset"), options.get("params_file"), default=DEFAULT_PRESET)
     if not isinstance(params, NormalizedParams):
-        given = next((flag for dest, (flag, *_) in OPTIONS.items() if options.get(dest) is not None), "--model")
+        given = next((flag for dest, (flag, *_) in OPTIONS.items() if options.get(dest) is not None), None)
+        if given is None:
+            raise GolfswingError(f"--model {MODEL}: the parameters are for the {params.model!r} model")
         raise GolfswingError(f"{given}: only for the normalized model; the parameters are for {params.model!r}")
     sections = {"arm": params.arm, "club": params.club, "setup": params.setup}
     for dest, (flag, section, key, _) in OPTIONS.items():

@@ -255,14 +255,13 @@ def _physical_segment(segment: Segment, root_g: float, scale: np.ndarray) -> Seg
         y = np.asarray(dense(np.asarray(t) * root_g))
         return y * (scale if y.ndim == 1 else scale[:, None])
 
-    return Segment(
-        segment.t0 / root_g,
-        segment.t1 / root_g,
-        scale * segment.y0,
-        scale * segment.y1,
-        physical_dense,
-        segment.event,
-        segment.n_rhs,
+    return dataclasses.replace(
+        segment,
+        t0=segment.t0 / root_g,
+        t1=segment.t1 / root_g,
+        y0=scale * segment.y0,
+        y1=scale * segment.y1,
+        dense=physical_dense,
     )
 
 
