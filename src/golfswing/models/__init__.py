@@ -7,12 +7,14 @@ turns those parameters into equations; :func:`build_model` dispatches on it.
 from __future__ import annotations
 
 from golfswing.models.base import SwingModel
+from golfswing.models.flexible import FlexibleSwingModel
 from golfswing.models.normalized import NormalizedDoublePendulum, UniformDoublePendulum
 from golfswing.models.rigid import RigidDoublePendulum
 from golfswing.params.base import ParameterSet
 
 MODEL_TYPES: dict[str, type[SwingModel]] = {"rigid": RigidDoublePendulum}
 MODEL_TYPES["normalized"] = NormalizedDoublePendulum  # scaled units (eqs 4-3, 4-4), see simulate_normalized
+MODEL_TYPES["flexible"] = FlexibleSwingModel  # flexible shaft (Chapter 3, eqs 3-1..3-36)
 
 
 def build_model(params: ParameterSet) -> SwingModel:
@@ -22,6 +24,7 @@ def build_model(params: ParameterSet) -> SwingModel:
 
 __all__ = [
     "MODEL_TYPES",
+    "FlexibleSwingModel",
     "NormalizedDoublePendulum",
     "RigidDoublePendulum",
     "SwingModel",

@@ -6,11 +6,13 @@ from golfswing.params.base import (
     params_from_mapping,
     registered_models,
 )
+from golfswing.params.flexible import FlexibleParams
 from golfswing.params.normalized import NormalizedParams
 from golfswing.params.presets import load_preset, preset_names, preset_toml
 from golfswing.params.rigid import RigidArm, RigidClub, RigidParams, SwingSetup
 
 __all__ = [
+    "FlexibleParams",
     "NormalizedParams",
     "ParameterSet",
     "RigidArm",

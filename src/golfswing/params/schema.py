@@ -38,6 +38,19 @@ def text(doc: str, *, default: str) -> Any:
     return dataclasses.field(default=default, metadata={"doc": doc, "bound": "text"})
 
 
+def integer(doc: str, *, minimum: int = 1, default: int | None = None) -> Any:
+    """Declare a whole-number field of at least ``minimum`` (for example a mode count)."""
+    metadata = {"doc": doc, "bound": "integer", "minimum": minimum}
+    if default is None:
+        return dataclasses.field(metadata=metadata)
+    return dataclasses.field(default=default, metadata=metadata)
+
+
+def numbers(doc: str, *, bound: Bound = "nonnegative", default: tuple[float, ...] = ()) -> Any:
+    """Declare a list of numbers (a TOML array), each satisfying ``bound``; stored as a tuple."""
+    return dataclasses.field(default=default, metadata={"doc": doc, "bound": f"list:{bound}"})
+
+
 def _where(source: str | None, section: str) -> str:
     prefix = f"{source}: " if source else ""
     return f"{prefix}[{section}]" if section else prefix.rstrip(": ")
@@ -47,7 +60,15 @@ def _fail(where: str, name: str, text: str) -> ParameterError:
     return ParameterError(f"{where} {name}: {text}".strip())
 
 
-def _check_value(name: str, value: Any, bound: str, where: str) -> Any:
+def _check_value(name: str, value: Any, bound: str, where: str, minimum: int = 1) -> Any:
+    if bound == "integer":
+        if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
+            raise _fail(where, name, f"expected a whole number of at least {minimum}, got {value!r}")
+        return value
+    if bound.startswith("list:"):
+        if not isinstance(value, (list, tuple)):
+            raise _fail(where, name, f"expected a list of numbers, got {value!r}")
+        return tuple(_check_value(f"{name}[{k}]", v, bound[5:], where) for k, v in enumerate(value))
     if bound == "bool":
         if not isinstance(value, bool):
             raise _fail(where, name, f"expected true or false, got {value!r}")
@@ -83,7 +104,7 @@ def section_from_mapping(cls: type[T], data: Any, *, section: str, source: str |
             if field.default is dataclasses.MISSING:
                 raise _fail(where, name, f"missing key ({field.metadata['doc']})")
             continue
-        values[name] = _check_value(name, data[name], field.metadata["bound"], where)
+        values[name] = _check_value(name, data[name], field.metadata["bound"], where, field.metadata.get("minimum", 1))
     try:
         return cls(**values)
     except ParameterError as exc:
@@ -94,12 +115,16 @@ def validate_section(obj: Any, section: str = "") -> None:
     """Check the bounds of an already-built section (used in ``__post_init__``)."""
     where = f"[{section}]" if section else ""
     for field in dataclasses.fields(obj):
-        _check_value(field.name, getattr(obj, field.name), field.metadata["bound"], where)
+        value = getattr(obj, field.name)
+        _check_value(field.name, value, field.metadata["bound"], where, field.metadata.get("minimum", 1))
 
 
 def section_to_mapping(obj: Any) -> dict[str, Any]:
     """The section as a plain mapping of file keys to values."""
-    return {f.name: getattr(obj, f.name) for f in dataclasses.fields(obj)}
+    return {
+        f.name: list(value) if isinstance(value := getattr(obj, f.name), tuple) else value
+        for f in dataclasses.fields(obj)
+    }
 
 
 def section_docs(cls: type) -> dict[str, str]:

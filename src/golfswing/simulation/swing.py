@@ -113,7 +113,7 @@ class _Run:
         n = self.n
         rate = y[n + ARM]
         # A rate within round-off of zero (just after the arm got going) counts as moving.
-        if rate > 0.0 or (rate >= -1e-9 and rhs(t, y)[n + ARM] > 0.0):
+        if rate > 0.0 or (rate >= -1e-9 and rhs(t, y)[n + ARM] >= 0.0):
             return [Event("arm_stalled", lambda t_, y_: y_[n + ARM], -1)]
         floor = self.q0_arm - math.radians(FALL_BACK_DEG)
         return [

@@ -1,0 +1,239 @@
+"""Flexible-shaft swing model (Chapter 3, eqs 3-1..3-36; Chapter 5, eqs 5-1, 5-2).
+
+Generalized coordinates Q = [alpha, beta, q_1..q_m]: the arm angle from +X,
+the club (grip) angle relative to the arm, and the modal amplitudes of the
+shaft's in-plane bending (m).  The equations M(Q) Q'' = f(Q, Q') + tau come
+from the sympy derivation in :mod:`golfswing.models.derivation.lagrangian`
+and run as generated numba code (:mod:`golfswing.models.generated`); the
+shape-dependent numbers are integrated here from the mode shapes of
+:mod:`golfswing.models.shaft_modes`.
+
+The wrist stopper is the phase machine's lock: while it holds, beta stays at
+its initial value and the stopper supplies the holding torque; it lets go
+when that torque would have to pull (the natural release).
+"""
+
+from __future__ import annotations
+
+import math
+from functools import cached_property
+
+import numpy as np
+from numpy.typing import NDArray
+
+from golfswing.models.base import SwingModel, Vector
+from golfswing.models.generated import load
+from golfswing.models.shaft_modes import ModalIntegrals, ShaftModes, compute_modes, modal_integrals
+from golfswing.params.flexible import FlexibleParams
+
+
+class FlexibleSwingModel(SwingModel):
+    """Arm, grip, flexible shaft and head in the swing plane.
+
+    ``n_modes`` overrides ``params.shaft.n_modes`` (for convergence studies).
+    Besides the :class:`SwingModel` interface it offers ``modes``,
+    ``integrals``, :meth:`tip_deflection`, :meth:`wrist_force` (the force the
+    arm exerts on the club at the wrist, for robot plants) and
+    :meth:`state_derivative` (the compiled right-hand side).
+    """
+
+    name = "flexible"
+
+    def __init__(self, params: FlexibleParams, n_modes: int | None = None) -> None:
+        self.params = params
+        shaft, head, grip = params.shaft, params.head, params.grip
+        self.n_modes = shaft.n_modes if n_modes is None else int(n_modes)
+        self.modes: ShaftModes = compute_modes(
+            shaft.flexural_rigidity_N_m2,
+            shaft.mass_per_length_kg_m,
+            shaft.length_m,
+            head.mass_kg,
+            head.inertia_kg_m2 + head.mass_kg * head.radius_m**2,  # eq 3-26
+            self.n_modes,
+        )
+        self.integrals: ModalIntegrals = modal_integrals(
+            self.modes, shaft.mass_per_length_kg_m, shaft.flexural_rigidity_N_m2, grip.length_m
+        )
+        self.kernel = load(self.n_modes)
+        self.p = self._parameter_vector()
+        self._dof = 2 + self.n_modes
+
+    def _parameter_vector(self) -> Vector:
+        prm, mi = self.params, self.integrals
+        arm, grip, shaft, head = prm.arm, prm.grip, prm.shaft, prm.head
+        damping = list(shaft.damping())[: self.n_modes]
+        damping += [damping[-1] if damping else 0.0] * (self.n_modes - len(damping))
+        values: dict[str, float] = {
+            "J1": arm.inertia_about_shoulder_kg_m2,
+            "a1": arm.length_m,
+            "m1l1": arm.mass_kg * arm.com_from_shoulder_m,
+            "m2": grip.mass_kg,
+            "J2": grip.inertia_about_com_kg_m2,
+            "a2": grip.length_m,
+            "mR": head.mass_kg,
+            "JR": head.inertia_kg_m2,
+            "LR": grip.length_m + shaft.length_m + head.radius_m,
+            "g0": prm.setup.in_plane_gravity,
+            "c": prm.wrist.viscosity_N_m_s_rad,
+            "kappa": 1.0 if shaft.centrifugal_stiffening else 0.0,
+            "m3": mi.m3,
+            "s0": mi.s0,
+            "s00": mi.s00,
+        }
+        for i in range(self.n_modes):
+            values[f"S{i}"], values[f"P{i}"] = mi.S[i], mi.P[i]
+            values[f"t{i}"], values[f"r{i}"], values[f"d{i}"] = mi.t[i], mi.r[i], damping[i]
+            for j in range(i, self.n_modes):
+                for key in ("M", "K", "A", "B", "C"):
+                    values[f"{key}{i}{j}"] = getattr(mi, key)[i, j]
+        return np.array([values[name] for name in self.kernel.PARAMETER_NAMES], dtype=float)
+
+    # -- interface ---------------------------------------------------------
+    @property
+    def coordinate_names(self) -> tuple[str, ...]:
+        return ("arm", "wrist", *(f"q{i + 1}" for i in range(self.n_modes)))
+
+    @property
+    def n_dof(self) -> int:
+        return self._dof
+
+    @property
+    def head_mass(self) -> float:
+        return self.params.head.mass_kg
+
+    def initial_state(self) -> tuple[Vector, Vector]:
+        s = self.params.setup
+        m = self.n_modes
+        amps = list(s.mode_amplitudes_m) or [0.0] * m
+        rates = list(s.mode_rates_m_s) or [0.0] * m
+        amps = (amps + [0.0] * m)[:m]
+        rates = (rates + [0.0] * m)[:m]
+        q0 = np.array([math.radians(s.arm_angle_deg), math.radians(s.wrist_angle_deg), *amps])
+        qd0 = np.array([s.arm_rate_rad_s, s.wrist_rate_rad_s, *rates])
+        return q0, qd0
+
+    def _eom(self, q: Vector, qd: Vector) -> tuple[NDArray[np.float64], Vector]:
+        mass = np.empty((self._dof, self._dof))
+        force = np.empty(self._dof)
+        self.kernel.eom(np.asarray(q, float), np.asarray(qd, float), self.p, mass, force)
+        return mass, force
+
+    def mass_matrix(self, q: Vector) -> NDArray[np.float64]:
+        return self._eom(q, np.zeros(self._dof))[0]
+
+    def forces(self, q: Vector, qd: Vector) -> Vector:
+        return self._eom(q, qd)[1]
+
+    def accelerations(
+        self, q: Vector, qd: Vector, tau_shoulder: float, tau_wrist: float, wrist_locked: bool
+    ) -> tuple[Vector, float]:
+        qdd = np.empty(self._dof)
+        torque = self.kernel.accelerations(
+            np.asarray(q, float), np.asarray(qd, float), self.p, float(tau_shoulder), float(tau_wrist),
+            bool(wrist_locked), qdd,
+        )  # fmt: skip
+        return qdd, float(torque)
+
+    def state_derivative(self, y: Vector, tau_shoulder: float, tau_wrist: float, locked: bool) -> Vector:
+        """d/dt of the phase machine's state [Q, Q', W_shoulder, W_wrist, E_dissipated], compiled."""
+        dy = np.empty_like(y)
+        self.kernel.state_derivative(y, self.p, float(tau_shoulder), float(tau_wrist), bool(locked), dy)
+        return dy
+
+    def _head(self, q: Vector, qd: Vector, qdd: Vector | None = None) -> Vector:
+        out = np.empty(6)
+        zeros = np.zeros(self._dof)
+        self.kernel.head(
+            np.asarray(q, float),
+            zeros if qd is None else np.asarray(qd, float),
+            zeros if qdd is None else np.asarray(qdd, float),
+            self.p,
+            out,
+        )
+        return out
+
+    def head_position(self, q: Vector) -> tuple[float, float]:
+        h = self._head(q, np.zeros(self._dof))
+        return float(h[0]), float(h[1])
+
+    def head_velocity(self, q: Vector, qd: Vector) -> tuple[float, float]:
+        h = self._head(q, qd)
+        return float(h[2]), float(h[3])  # X component: eq 3-34
+
+    def head_acceleration(self, q: Vector, qd: Vector, qdd: Vector) -> tuple[float, float]:
+        h = self._head(q, qd, qdd)
+        return float(h[4]), float(h[5])  # X component: left-hand side of eq 3-35
+
+    def _energies(self, q: Vector, qd: Vector) -> Vector:
+        out = np.empty(6)
+        self.kernel.energies(np.asarray(q, float), np.asarray(qd, float), self.p, out)
+        return out
+
+    def kinetic_energies(self, q: Vector, qd: Vector) -> dict[str, float]:
+        e = self._energies(q, qd)
+        return {"arm": float(e[0]), "grip": float(e[1]), "shaft": float(e[2]), "head": float(e[3])}
+
+    def gravity_energy(self, q: Vector) -> float:
+        return float(self._energies(q, np.zeros(self._dof))[4])
+
+    def elastic_energy(self, q: Vector) -> float:
+        """Bending strain energy U31 = 1/2 q^T K q (eq 3-9), J."""
+        return float(self._energies(q, np.zeros(self._dof))[5])
+
+    def dissipation_power(self, q: Vector, qd: Vector) -> float:
+        """Modal damping plus wrist viscosity: sum d_i q_i'^2 + c beta'^2 (eqs 3-19, 5-1), W."""
+        return float(self.kernel.dissipation_power(np.asarray(qd, float), self.p))
+
+    # -- shaft ---------------------------------------------------------------
+    def tip_deflection(self, q: Vector) -> float:
+        """y_c = sum phi_i(a3) q_i (eq 3-33), m; positive towards +n (ahead of the shaft)."""
+        return float(self.integrals.t @ np.asarray(q, float)[2:])
+
+    def tip_foreshortening(self, q: Vector) -> float:
+        """u(a3) = 1/2 int y'^2, how far the bent tip moved back along the shaft (m)."""
+        amps = np.asarray(q, float)[2:]
+        return float(0.5 * amps @ self.integrals.C @ amps)
+
+    def wrist_force(self, q: Vector, qd: Vector, qdd: Vector) -> tuple[float, float]:
+        """Force of the arm on the club at the wrist in the swing plane (X, Y), N.
+
+        Newton's law for grip + shaft + head: the rate of the club's momentum
+        plus its weight.  The club pushes back on the arm with the opposite force.
+        """
+        out = np.empty(2)
+        self.kernel.wrist_force(np.asarray(q, float), np.asarray(qd, float), np.asarray(qdd, float), self.p, out)
+        return float(out[0]), float(out[1])
+
+    @cached_property
+    def frequencies_hz(self) -> tuple[float, ...]:
+        return tuple(float(f) for f in self.modes.frequency_hz)
+
+    def impact_extras(self, y_impact: Vector, y0: Vector) -> dict[str, dict[str, object]]:
+        n = self._dof
+        q, q0 = y_impact[:n], y0[:n]
+        strain, strain0 = self.elastic_energy(q), self.elastic_energy(q0)
+        return {
+            "shaft": {
+                "tip_deflection_m": self.tip_deflection(q),
+                "strain_energy_J": strain,
+                "strain_energy_change_J": strain - strain0,
+                "modes_hz": list(self.frequencies_hz),
+                "mode_amplitudes_m": [float(v) for v in q[2:]],
+                "tip_foreshortening_m": self.tip_foreshortening(q),
+            }
+        }
+
+    def link_points(self, q: Vector) -> NDArray[np.float64]:
+        """Shoulder, wrist, clamp, points along the bent shaft, head centre (m)."""
+        q = np.asarray(q, float)
+        a1 = self.params.arm.length_m
+        a2, a3 = self.params.grip.length_m, self.params.shaft.length_m
+        alpha, theta = q[0], q[0] + q[1]
+        e = np.array([math.cos(theta), math.sin(theta)])
+        nrm = np.array([-math.sin(theta), math.cos(theta)])
+        wrist = a1 * np.array([math.cos(alpha), math.sin(alpha)])
+        xs = np.linspace(0.0, a3, 9)
+        deflection = self.modes.shapes(xs).T @ q[2:]
+        shaft = wrist + np.outer(a2 + xs, e) + np.outer(deflection, nrm)
+        head = np.array(self.head_position(q))
+        return np.vstack([[0.0, 0.0], wrist, shaft, head])

@@ -1,0 +1,164 @@
+"""Parameters of the flexible-shaft swing model (Chapter 3, Chapter 5 and Table 5-1).
+
+Bodies (eqs 3-1..3-17): a rigid arm pivoting at the shoulder, a rigid grip
+(hand-grip) pivoting at the wrist, a uniform Euler-Bernoulli shaft clamped to
+the grip's far end, and a club head at the shaft's tip.  The shaft's in-plane
+bending is expanded in ``n_modes`` clamped-tip-mass modes (eqs 3-20..3-30).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from golfswing.errors import ParameterError
+from golfswing.params.base import ParameterSet
+from golfswing.params.schema import flag, integer, numbers, quantity, text, validate_section
+
+
+def _as_tuple(obj: object, name: str) -> None:
+    # TOML and Python callers may hand in lists; sections are frozen, so store tuples.
+    object.__setattr__(obj, name, tuple(float(v) for v in getattr(obj, name)))
+
+
+@dataclass(frozen=True)
+class FlexibleArm:
+    """The arm link (rigid), shoulder to wrist."""
+
+    inertia_about_shoulder_kg_m2: float = quantity("J1, moment of inertia of the arm about the shoulder")
+    length_m: float = quantity("a1, shoulder to wrist")
+    mass_kg: float = quantity("m1, mass of the arm (enters gravity only)", bound="nonnegative")
+    com_from_shoulder_m: float = quantity(
+        "l1, shoulder to the arm's centre of mass (gravity only)", bound="nonnegative"
+    )
+
+    def __post_init__(self) -> None:
+        validate_section(self, "arm")
+        if self.com_from_shoulder_m > self.length_m:
+            raise ParameterError("[arm] com_from_shoulder_m: must not exceed length_m")
+
+
+@dataclass(frozen=True)
+class Grip:
+    """The rigid hand-grip from the wrist to the shaft's clamped end; its centre is at a2/2."""
+
+    mass_kg: float = quantity("m2, mass of the (hand-)grip", bound="nonnegative")
+    inertia_about_com_kg_m2: float = quantity("J2, moment of inertia of the grip about its centre", bound="nonnegative")
+    length_m: float = quantity("a2, wrist to the clamped end of the shaft", bound="nonnegative")
+
+
+@dataclass(frozen=True)
+class Shaft:
+    """Uniform Euler-Bernoulli shaft, clamped at the grip (x = 0), head at x = a3."""
+
+    mass_per_length_kg_m: float = quantity("rho, mass per unit length of the shaft")
+    length_m: float = quantity("a3, free length of the shaft")
+    flexural_rigidity_N_m2: float = quantity("EI, Young's modulus times area moment of inertia")
+    n_modes: int = integer("m, number of assumed bending modes", default=2)
+    modal_damping_N_s_m: tuple[float, ...] = numbers(
+        "d_i, Rayleigh damping of mode i (eq 3-19); missing modes get the last value, [] = none"
+    )
+    centrifugal_stiffening: bool = flag("axial-force stiffening U33 (eqs 3-11..3-15) on/off", default=True)
+
+    def __post_init__(self) -> None:
+        validate_section(self, "shaft")
+        _as_tuple(self, "modal_damping_N_s_m")
+        if len(self.modal_damping_N_s_m) > self.n_modes:
+            raise ParameterError(
+                f"[shaft] modal_damping_N_s_m: {len(self.modal_damping_N_s_m)} values for n_modes = {self.n_modes}"
+            )
+
+    @property
+    def mass_kg(self) -> float:
+        """m3 = rho a3 (kg)."""
+        return self.mass_per_length_kg_m * self.length_m
+
+    def damping(self) -> tuple[float, ...]:
+        """d_1..d_m (N s/m), the last given value repeated for higher modes."""
+        given = self.modal_damping_N_s_m
+        if not given:
+            return (0.0,) * self.n_modes
+        return tuple(given[min(i, len(given) - 1)] for i in range(self.n_modes))
+
+
+@dataclass(frozen=True)
+class Head:
+    """The club head: a tip body whose centre lies R beyond the shaft's tip."""
+
+    mass_kg: float = quantity("m_R, mass of the club head")
+    inertia_kg_m2: float = quantity("J_R, moment of inertia of the head about its centre", bound="nonnegative")
+    radius_m: float = quantity("R, shaft tip to the head's centre", bound="nonnegative")
+
+
+@dataclass(frozen=True)
+class FlexibleWrist:
+    """The wrist joint: viscosity (eq 5-1) and the one-sided stopper."""
+
+    viscosity_N_m_s_rad: float = quantity("c, viscous wrist damping, tau_f = c beta' (eq 5-1)", bound="nonnegative")
+    stopper: bool = flag("stopper at the initial wrist angle: beta cannot cock further", default=True)
+
+
+@dataclass(frozen=True)
+class FlexibleSetup:
+    """Plane, gravity, initial state and default shoulder torque of a flexible swing."""
+
+    plane_inclination_deg: float = quantity("phi, inclination of the swing plane to the ground", bound="nonnegative")
+    gravity_m_s2: float = quantity("g, gravitational acceleration (0 = none)", bound="nonnegative")
+    arm_angle_deg: float = quantity("alpha(0), arm angle from +X", bound="any")
+    wrist_angle_deg: float = quantity("beta(0), club angle relative to the arm (the stopper's angle)", bound="any")
+    arm_rate_rad_s: float = quantity("alpha'(0)", bound="any", default=0.0)
+    wrist_rate_rad_s: float = quantity("beta'(0)", bound="any", default=0.0)
+    mode_amplitudes_m: tuple[float, ...] = numbers("q_i(0), initial modal amplitudes ([] = straight)", bound="any")
+    mode_rates_m_s: tuple[float, ...] = numbers("q_i'(0), initial modal rates ([] = at rest)", bound="any")
+    shoulder_torque: str = text(
+        "default shoulder torque: N m constant, ramp:PEAK:RISE_S or trapezoid:PEAK:RISE_S:HOLD_S:END_S",
+        default="110",
+    )
+
+    def __post_init__(self) -> None:
+        validate_section(self, "setup")
+        _as_tuple(self, "mode_amplitudes_m")
+        _as_tuple(self, "mode_rates_m_s")
+        if self.plane_inclination_deg > 90.0:
+            raise ParameterError("[setup] plane_inclination_deg: must be at most 90")
+
+    @property
+    def in_plane_gravity(self) -> float:
+        """g0 = g sin(phi), gravity along -Y in the swing plane (m/s^2)."""
+        return self.gravity_m_s2 * math.sin(math.radians(self.plane_inclination_deg))
+
+
+@dataclass(frozen=True)
+class FlexibleParams(ParameterSet):
+    """Arm, grip, shaft, head, wrist and set-up of the flexible-shaft swing."""
+
+    model = "flexible"
+    arm: FlexibleArm
+    grip: Grip
+    shaft: Shaft
+    head: Head
+    wrist: FlexibleWrist
+    setup: FlexibleSetup
+
+    def __post_init__(self) -> None:
+        m = self.shaft.n_modes
+        for key in ("mode_amplitudes_m", "mode_rates_m_s"):
+            given = getattr(self.setup, key)
+            if given and len(given) != m:
+                raise ParameterError(f"[setup] {key}: {len(given)} values for n_modes = {m} (give {m} or none)")
+
+    @classmethod
+    def from_mapping(cls, data, source=None):  # type: ignore[override]
+        try:
+            return super().from_mapping(data, source=source)
+        except ParameterError as exc:
+            text = str(exc)
+            prefix = f"{source}: "
+            raise ParameterError(text if not source or text.startswith(prefix) else prefix + text) from None
+
+    def with_changes(self, **changes: dict[str, object]) -> FlexibleParams:
+        """A copy with keys changed per section: ``p.with_changes(shaft={"flexural_rigidity_N_m2": 50})``."""
+        import dataclasses
+
+        sections = {name: dataclasses.replace(getattr(self, name), **values) for name, values in changes.items()}
+        return dataclasses.replace(self, **sections)
