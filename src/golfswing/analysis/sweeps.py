@@ -162,7 +162,8 @@ class _Progress:
         if enabled:
             from tqdm import tqdm
 
-            self.bar = tqdm(total=total, desc=label, unit="swing", unit_scale=True, leave=False)
+            # delay: only sweeps that last longer than a second show a bar
+            self.bar = tqdm(total=total, desc=label, unit="swing", unit_scale=True, leave=False, delay=1.0)
 
     def update(self, n: int) -> None:
         if self.bar is not None:
