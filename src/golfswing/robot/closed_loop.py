@@ -1,0 +1,114 @@
+"""The sampled-data loop: plant -> sensors -> controller -> driver (Figure 5-3).
+
+:class:`SimulatedRobot` is the simulator's implementation of
+:class:`~golfswing.robot.interface.RobotIO`: ``read`` samples the plant
+through the sensor models, ``write`` hands the command to the driver and
+integrates the plant over one control period.  :func:`run_closed_loop` is the
+controller's main loop, the same one a real robot would run, with a log of
+everything for the analyses.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from golfswing.robot.controller import ControllerStep, ImpedanceController
+from golfswing.robot.interface import Command, Measurement, RobotIO
+from golfswing.robot.plant import PlantSample, RobotPlant
+from golfswing.robot.sensors import SensorBank
+
+
+class SimulatedRobot:
+    """The robot plant seen through its sensors, one control period per ``write``.
+
+    The plant is also logged every ``log_step_s`` (a whole number of plant
+    steps dividing the period) for time histories finer than the period.
+    """
+
+    def __init__(
+        self,
+        plant: RobotPlant,
+        sensors: SensorBank,
+        period_s: float,
+        log_step_s: float = 5e-4,
+    ) -> None:
+        self.plant = plant
+        self.sensors = sensors
+        self.period_s = period_s
+        step = plant.hardware.step_s
+        chunk = max(1, min(round(log_step_s / step), round(period_s / step)))
+        while round(period_s / step) % chunk:
+            chunk -= 1
+        self._chunk_s = chunk * step
+        self._chunks = round(period_s / step) // chunk
+        self.log: list[PlantSample] = [plant.sample()]
+
+    def read(self) -> Measurement:
+        six, one = self.sensors.suite.six_axis, self.sensors.suite.one_axis
+        return self.sensors.measure(self.plant.sensor_truth(six.mass_kg, one.lever_arm_m))
+
+    def write(self, command: Command) -> None:
+        self.plant.apply(command)
+        for _ in range(self._chunks):
+            self.plant.advance(self._chunk_s)
+            self.log.append(self.plant.sample())
+
+
+@dataclass
+class LoopRecord:
+    """One control period: what was read, what the controller worked out, what it sent."""
+
+    measurement: Measurement
+    step: ControllerStep | None
+    command: Command
+
+
+@dataclass
+class LoopLog:
+    """The controller's side of a run."""
+
+    records: list[LoopRecord] = field(default_factory=list)
+    stop_reason: str | None = None
+
+    def column(self, name: str) -> np.ndarray:
+        """One ControllerStep field per period that ran the control law (NaN where it stopped)."""
+        return np.array([math.nan if r.step is None else getattr(r.step, name) for r in self.records])
+
+
+def run_closed_loop(
+    io: RobotIO,
+    controller: ImpedanceController,
+    max_time_s: float = 1.0,
+    follow_through_s: float = 0.0,
+) -> LoopLog:
+    """Run the controller on ``io`` until it stops (impact or fault), then ``follow_through_s`` more.
+
+    ``max_time_s`` bounds a swing that never reaches impact (the log's
+    stop_reason then says so and the brake is applied).
+    """
+    log = LoopLog()
+    period = controller.config.period_s
+    t_start: float | None = None
+    stopped_at: float | None = None
+    while True:
+        measurement = io.read()
+        t_start = measurement.time_s if t_start is None else t_start
+        elapsed = measurement.time_s - t_start
+        if not controller.stopped and elapsed > max_time_s + 0.5 * period:
+            controller.stop_reason = f"no impact within {max_time_s:g} s"
+        was_stopped = controller.stopped
+        command = controller.step(measurement)
+        step = controller.last if not was_stopped and controller.last is not None else None
+        if step is not None and step.time_s != measurement.time_s:
+            step = None
+        log.records.append(LoopRecord(measurement, step, command))
+        if command.stopped and stopped_at is None:
+            stopped_at = elapsed
+            log.stop_reason = command.stop_reason
+        if stopped_at is not None and elapsed >= stopped_at + follow_through_s - 0.5 * period:
+            io.write(command)
+            return log
+        io.write(command)

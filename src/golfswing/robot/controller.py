@@ -1,0 +1,275 @@
+"""The impedance controller of the swing robot (eqs 5-10..5-16).
+
+A plain object: ``step(measurement) -> command`` once per control period,
+with no knowledge of what produces the measurements.  Each period it
+
+1. checks the sample (NaN, saturated force sensors, angles outside the
+   workspace, a clock that did not advance by one period) and stops for good
+   with the brake on if anything is wrong;
+2. filters the resolver angle with the constant-gain Kalman filter and
+   differences the filtered velocity for the arm acceleration;
+3. reconstructs the reaction force and torque from the club on the arm,
+
+       F_r = -m_s alpha_r'' L1 + TX sin(beta) - TY cos(beta)        (eq 5-16)
+       N_r = -F_n b  (+ c beta', see below)                          (eq 5-11)
+
+4. advances the virtual golfer's arm by one Euler step (eq 5-10),
+
+       w[n+1] = w[n] + dt / J1h (tau_1h(t_n) + F_r L1 + fg_h(alpha_r) + N_r),
+
+   and sends w[n+1], clipped to the velocity limit, as the driver's
+   velocity reference for the coming period.
+
+The dissertation writes eq 5-10 with the forces of "the (n-1)th period";
+here they are the sample read at the start of the period the reference is
+for (the forces at the end of the previous one), which is the same one
+period of delay.  The 1-axis sensor sits at the stopper, so after release it
+no longer sees the wrist's viscous torque c beta' that the golfer's arm feels
+(eq 5-1); ``wrist_viscosity_Nms_rad`` adds it back from the encoder's rate
+(set it to 0 for eq 5-11 as printed).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from golfswing.actuation.profiles import TorqueProfile, Trapezoid
+from golfswing.errors import ParameterError
+from golfswing.robot.estimator import KalmanDesign, VelocityKalmanFilter
+from golfswing.robot.interface import Command, Measurement
+from golfswing.robot.sensors import SensorSuite
+
+TWO_PI = 2.0 * math.pi
+IDEAL_RESOLVER_STD_RAD = 1e-6
+
+#: Figure 5-11: 0 -> 10 N m over 0.148 s, held 0.05 s, back to 0 at 0.346 s.
+CHAPTER5_SHOULDER_TORQUE = Trapezoid(10.0, 0.148, 0.05, 0.346)
+
+
+@dataclass(frozen=True)
+class ImpedanceConfig:
+    """Everything the controller needs to know about the golfer and the robot.
+
+    Golfer: ``golfer_arm_inertia_kg_m2`` (J1h), ``shoulder_torque`` (tau_1h of
+    time since the swing started), ``golfer_gravity_moment_Nm`` (Fg l1 of
+    fg_h = -Fg l1 cos(alpha); 0 for the robot's horizontal plane).
+    Robot calibration: ``arm_length_m`` (L1, wrist joint to shoulder),
+    ``sensor_mass_kg`` (m_s), ``lever_arm_m`` (b), ``wrist_viscosity_Nms_rad``.
+    Limits: velocity reference, the driver's torque limit, the workspace, the
+    force sensors' full scales, the clock's tolerance (fraction of a period).
+    """
+
+    golfer_arm_inertia_kg_m2: float
+    period_s: float = 0.001
+    shoulder_torque: TorqueProfile = CHAPTER5_SHOULDER_TORQUE
+    arm_length_m: float = 0.3
+    sensor_mass_kg: float = 0.26
+    lever_arm_m: float = 0.03
+    wrist_viscosity_Nms_rad: float = 0.033
+    golfer_gravity_moment_Nm: float = 0.0
+    velocity_limit_rad_s: float = 40.0
+    torque_limit_Nm: float = 60.0
+    arm_angle_limits_rad: tuple[float, float] = (math.radians(90.0), math.radians(360.0))
+    wrist_angle_limits_rad: tuple[float, float] = (math.radians(-100.0), math.radians(150.0))
+    six_axis_range_N: float = 1000.0
+    one_axis_range_N: float = 500.0
+    clock_tolerance: float = 0.25
+    kalman: KalmanDesign | None = field(default=None)
+
+    def __post_init__(self) -> None:
+        positive = (
+            "golfer_arm_inertia_kg_m2",
+            "period_s",
+            "arm_length_m",
+            "lever_arm_m",
+            "velocity_limit_rad_s",
+            "torque_limit_Nm",
+            "six_axis_range_N",
+            "one_axis_range_N",
+            "clock_tolerance",
+        )
+        for name in positive:
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ParameterError(f"controller {name}: must be positive, got {value!r}")
+        for name in ("sensor_mass_kg", "wrist_viscosity_Nms_rad"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0):
+                raise ParameterError(f"controller {name}: must not be negative, got {value!r}")
+        if self.kalman is not None and not math.isclose(self.kalman.period_s, self.period_s):
+            raise ParameterError(
+                f"controller kalman.period_s: {self.kalman.period_s!r} s differs from "
+                f"the control period {self.period_s!r} s"
+            )
+
+    @classmethod
+    def for_sensors(
+        cls, golfer_arm_inertia_kg_m2: float, period_s: float, sensors: SensorSuite, **overrides
+    ) -> ImpedanceConfig:
+        """A configuration calibrated for ``sensors`` (their mass, lever arm, ranges, resolver noise)."""
+        resolver_std = sensors.resolver.measurement_std_rad
+        # An ideal resolver still needs a finite R for the Riccati equation: 1e-6 rad keeps it well
+        # conditioned and gives a filter close to exact differencing.
+        kalman = KalmanDesign(period_s, max(resolver_std, IDEAL_RESOLVER_STD_RAD))
+        values = {
+            "sensor_mass_kg": sensors.six_axis.mass_kg,
+            "lever_arm_m": sensors.one_axis.lever_arm_m,
+            "six_axis_range_N": sensors.six_axis.range_N,
+            "one_axis_range_N": sensors.one_axis.range_N,
+            "kalman": kalman,
+        }
+        values.update(overrides)
+        return cls(golfer_arm_inertia_kg_m2, period_s, **values)
+
+
+@dataclass(frozen=True)
+class ControllerStep:
+    """What the controller worked out in one period (for logs and plots)."""
+
+    time_s: float
+    arm_angle_rad: float  # unwrapped resolver reading
+    wrist_angle_rad: float
+    arm_rate_estimate_rad_s: float  # Kalman-filtered alpha_r'
+    arm_acceleration_estimate_rad_s2: float  # differenced filtered velocity
+    wrist_rate_estimate_rad_s: float  # differenced encoder
+    reaction_force_N: float  # F_r, eq 5-16
+    reaction_torque_Nm: float  # N_r, eq 5-11 (+ c beta')
+    shoulder_torque_Nm: float  # tau_1h
+    reference_rad_s: float  # the velocity reference sent for the coming period
+    limited: bool  # the reference was clipped at the velocity limit
+
+
+class ImpedanceController:
+    """Makes the robot's arm move as the virtual golfer's would (eq 5-10).
+
+    ``step`` once per period; ``last`` holds what the latest step computed;
+    after a stop (fault or impact) every step returns the same braking command
+    until ``reset``.
+    """
+
+    def __init__(self, config: ImpedanceConfig) -> None:
+        self.config = config
+        design = config.kalman or KalmanDesign(config.period_s, TWO_PI / 51200 / math.sqrt(12.0))
+        self._filter = VelocityKalmanFilter(design)
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the swing: the next step starts a new one (the arm at rest)."""
+        self._n = 0
+        self._t0 = math.nan
+        self._t_prev = math.nan
+        self._alpha_prev_wrapped = math.nan
+        self._alpha = math.nan
+        self._beta_prev = math.nan
+        self._rate_prev = 0.0
+        self._reference = 0.0
+        self.stop_reason: str | None = None
+        self.last: ControllerStep | None = None
+
+    @property
+    def stopped(self) -> bool:
+        return self.stop_reason is not None
+
+    # -- the control law -----------------------------------------------------
+    def step(self, m: Measurement) -> Command:
+        """One control period: the sample taken now -> the command for the coming period."""
+        if self.stop_reason is not None:
+            return self._stop(self.stop_reason)
+        fault = self._fault(m)
+        if fault is not None:
+            return self._stop(fault)
+        cfg = self.config
+        dt = cfg.period_s
+        alpha = self._unwrap(m.arm_angle_rad)
+        beta = m.wrist_angle_rad
+        first = self._n == 0
+        if first:
+            self._t0 = m.time_s
+            self._filter.reset(alpha, 0.0)
+            rate, acceleration, wrist_rate = 0.0, 0.0, 0.0
+        else:
+            _, rate = self._filter.update(alpha)
+            acceleration = (rate - self._rate_prev) / dt
+            wrist_rate = (beta - self._beta_prev) / dt
+        sb, cb = math.sin(beta), math.cos(beta)
+        reaction_force = -cfg.sensor_mass_kg * acceleration * cfg.arm_length_m + m.force_tx_N * sb - m.force_ty_N * cb
+        # the stopper's contact force (eq 5-11) plus the joint's viscous torque, which the load cell
+        # cannot see (zero while the club rests on the stopper, since beta' = 0 there)
+        reaction_torque = -m.stopper_force_N * cfg.lever_arm_m + cfg.wrist_viscosity_Nms_rad * wrist_rate
+        tau = cfg.shoulder_torque(m.time_s - self._t0)
+        gravity = -cfg.golfer_gravity_moment_Nm * math.cos(alpha)
+        reference = self._reference + dt / cfg.golfer_arm_inertia_kg_m2 * (
+            tau + reaction_force * cfg.arm_length_m + gravity + reaction_torque
+        )
+        limited = abs(reference) > cfg.velocity_limit_rad_s
+        reference = max(-cfg.velocity_limit_rad_s, min(cfg.velocity_limit_rad_s, reference))
+        self._reference = reference
+        self._rate_prev, self._beta_prev, self._t_prev = rate, beta, m.time_s
+        self._n += 1
+        self.last = ControllerStep(
+            m.time_s,
+            alpha,
+            beta,
+            rate,
+            acceleration,
+            wrist_rate,
+            reaction_force,
+            reaction_torque,
+            tau,
+            reference,
+            limited,
+        )
+        if m.impact:
+            self.stop_reason = "impact: swing complete"
+            return self._stop(self.stop_reason)
+        return Command(reference, cfg.torque_limit_Nm)
+
+    # -- supervision -----------------------------------------------------------
+    def _stop(self, reason: str) -> Command:
+        self.stop_reason = reason
+        return Command(0.0, self.config.torque_limit_Nm, brake=True, stop_reason=reason)
+
+    def _fault(self, m: Measurement) -> str | None:
+        cfg = self.config
+        bad = m.non_finite_field()
+        if bad is not None:
+            return f"sensor fault: {bad} is not a finite number"
+        if self._n > 0:
+            elapsed = m.time_s - self._t_prev
+            if abs(elapsed - cfg.period_s) > cfg.clock_tolerance * cfg.period_s:
+                return (
+                    f"sensor fault: stale or late sample, {elapsed * 1e3:.3f} ms since the last one "
+                    f"(period {cfg.period_s * 1e3:g} ms)"
+                )
+        if abs(m.force_tx_N) >= cfg.six_axis_range_N or abs(m.force_ty_N) >= cfg.six_axis_range_N:
+            return f"sensor fault: 6-axis force sensor saturated (TX {m.force_tx_N:.1f} N, TY {m.force_ty_N:.1f} N)"
+        if abs(m.stopper_force_N) >= cfg.one_axis_range_N:
+            return f"sensor fault: 1-axis force sensor saturated (F_n {m.stopper_force_N:.1f} N)"
+        if not 0.0 <= m.arm_angle_rad < TWO_PI + 1e-12:
+            return f"sensor fault: resolver reading {m.arm_angle_rad!r} rad outside [0, 2 pi)"
+        alpha = self._unwrap(m.arm_angle_rad, commit=False)
+        lo, hi = cfg.arm_angle_limits_rad
+        if not lo <= alpha <= hi:
+            return (
+                f"out of range: arm angle {math.degrees(alpha):.2f} deg outside "
+                f"[{math.degrees(lo):g}, {math.degrees(hi):g}] deg"
+            )
+        lo, hi = cfg.wrist_angle_limits_rad
+        if not lo <= m.wrist_angle_rad <= hi:
+            return (
+                f"out of range: wrist angle {math.degrees(m.wrist_angle_rad):.2f} deg outside "
+                f"[{math.degrees(lo):g}, {math.degrees(hi):g}] deg"
+            )
+        return None
+
+    def _unwrap(self, wrapped: float, commit: bool = True) -> float:
+        """The resolver's [0, 2 pi) reading made continuous (the arm turns less than pi per period)."""
+        if math.isnan(self._alpha_prev_wrapped):
+            alpha = wrapped
+        else:
+            delta = (wrapped - self._alpha_prev_wrapped + math.pi) % TWO_PI - math.pi
+            alpha = self._alpha + delta
+        if commit:
+            self._alpha_prev_wrapped, self._alpha = wrapped, alpha
+        return alpha

@@ -1,0 +1,64 @@
+"""The direct-drive motor and its driver's PI velocity loop (Figure 5-7).
+
+The controller commands a velocity (a voltage on the D/A converter); the
+driver closes a PI loop on the motor's own velocity and the motor delivers
+the torque, up to its limit:
+
+    e = omega_ref - alpha',   tau = clip(Kp e + Ki z, -tau_max, tau_max),   z' = e
+
+with conditional integration as anti-windup (z stops growing while the
+torque is saturated in the direction e pushes).  The current loop is taken as
+ideal (much faster than the velocity loop) and the rotor's inertia is part
+of the arm's J1r (Table 5-1).  The gains and the limit are not in the
+dissertation: the defaults give a velocity loop of about 30 Hz on J1r =
+0.082 kg m^2 with damping ratio about 0.95, and a peak torque of a mid-size
+direct-drive motor (docs/robot.md).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from golfswing.errors import ParameterError
+
+
+@dataclass(frozen=True)
+class VelocityDriver:
+    """PI velocity loop of the motor driver and the motor's torque limit."""
+
+    proportional_gain_Nm_s_rad: float = 30.0
+    integral_gain_Nm_rad: float = 3000.0
+    torque_limit_Nm: float = 60.0
+
+    def __post_init__(self) -> None:
+        for name in ("proportional_gain_Nm_s_rad", "torque_limit_Nm"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ParameterError(f"motor driver {name}: must be positive, got {value!r}")
+        if not (math.isfinite(self.integral_gain_Nm_rad) and self.integral_gain_Nm_rad >= 0):
+            raise ParameterError(
+                f"motor driver integral_gain_Nm_rad: must not be negative, got {self.integral_gain_Nm_rad!r}"
+            )
+
+    def torque(
+        self, reference_rad_s: float, rate_rad_s: float, integral_rad: float, limit_Nm: float
+    ) -> tuple[float, float]:
+        """(motor torque N m, d integral / dt rad/s) for the current loop state.
+
+        ``limit_Nm`` is the commanded torque limit; the motor's own limit caps it.
+        """
+        limit = min(limit_Nm, self.torque_limit_Nm)
+        error = reference_rad_s - rate_rad_s
+        demand = self.proportional_gain_Nm_s_rad * error + self.integral_gain_Nm_rad * integral_rad
+        if demand > limit:
+            return limit, (0.0 if error > 0 else error)
+        if demand < -limit:
+            return -limit, (0.0 if error < 0 else error)
+        return demand, error
+
+    def loop_natural_frequency(self, inertia_kg_m2: float) -> tuple[float, float]:
+        """(natural frequency rad/s, damping ratio) of the linear loop on a bare inertia."""
+        wn = math.sqrt(self.integral_gain_Nm_rad / inertia_kg_m2)
+        zeta = self.proportional_gain_Nm_s_rad / (2.0 * math.sqrt(inertia_kg_m2 * self.integral_gain_Nm_rad))
+        return wn, zeta
