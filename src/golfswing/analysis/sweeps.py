@@ -379,7 +379,8 @@ class Chapter2Sweep:
         for c in (MAXIMUM, VERTICAL):
             if need[c] and np.isfinite(on.impact_t[c]):
                 rows.add("AW", torque, c, on.impact_t[c], on.impact_y[c], np.nan, onset, np.nan, 0.0)
-        last = float(np.nanmax(np.where(need, on.impact_y[:, 0], np.nan))) if np.isfinite(on.impact_t).any() else 0.0
+        reached = [float(on.impact_y[c, 0]) for c in (MAXIMUM, VERTICAL) if need[c] and np.isfinite(on.impact_t[c])]
+        last = max(reached, default=0.0)
         terms = np.array(_degrees_below(onset + 1, last), dtype=int)
         if len(terms) == 0:
             return 1
@@ -397,7 +398,7 @@ class Chapter2Sweep:
         pw = self.pw_run(release)
         locked = self.locked_run()
         holding = self._holding_at(release)
-        last = float(np.nanmax(pw.impact_y[:, 0])) if np.isfinite(pw.impact_t).any() else 0.0
+        last = max((float(pw.impact_y[c, 0]) for c in (MAXIMUM, VERTICAL) if np.isfinite(pw.impact_t[c])), default=0.0)
         onsets = np.array(_degrees_below(release, last), dtype=int)
         if len(onsets) == 0:
             return 0
