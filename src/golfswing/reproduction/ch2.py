@@ -16,11 +16,13 @@ import numpy as np
 import pandas as pd
 
 from golfswing.analysis.sensitivity import PARAMETER_NAMES, UNITS, lumped_values, table_2_4_variants
-from golfswing.analysis.sweeps import ACTIONS, TORQUES_NM, Chapter2Sweep, SweepResult
+from golfswing.analysis.sweeps import ACTIONS, TORQUES_NM, Chapter2Sweep, SweepResult, wrist_action_of
 from golfswing.io import atomic_write
 from golfswing.params.presets import load_preset
 from golfswing.params.rigid import RigidParams
 from golfswing.reproduction.report import ChapterReport, Comparison, Figure
+from golfswing.simulation.integrate import Tolerances
+from golfswing.simulation.swing import simulate_swing
 from golfswing.visualisation.style import new_figure, save_figure
 
 TITLE = "Wrist action in a double-pendulum swing model (rigid arm and club)"
@@ -222,6 +224,36 @@ def sensitivity_table(
                     "ball_difference_mm": 1000.0 * float(best_max["ball_position_m"] - best_vert["ball_position_m"]),
                     "speed_change_m_s": float(best_max["head_speed_m_s"] - orig["head_speed_m_s"]),
                     "ball_change_mm": 1000.0 * float(best_max["ball_position_m"] - orig["ball_position_m"]),
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def convergence_table(
+    params: RigidParams, base: SweepResult, tolerances: Sequence[float] = (1e-8, 1e-12)
+) -> pd.DataFrame:
+    """Optima at 15 N m (maximum criterion) as the kernel's tolerance tightens, and the reference solver's value."""
+    runs = {1e-10: base}
+    for tol in tolerances:
+        runs[tol] = Chapter2Sweep(params, rtol=tol, atol=tol).run(torques=[TABLE_T])
+    rows = []
+    for action in ACTIONS:
+        torque = None if action == "NW" else TABLE_T
+        best = base.optimum(action, "maximum", torque)
+        reference = simulate_swing(
+            base.model, wrist_action_of(best), base.shoulder, "maximum", Tolerances(1e-12, 1e-12)
+        ).head_speed
+        for tol in sorted(runs, reverse=True):
+            row = runs[tol].optimum(action, "maximum", torque)
+            rows.append(
+                {
+                    "action": action,
+                    "kernel_rtol": tol,
+                    "release_deg": row["release_deg"],
+                    "onset_deg": row["onset_deg"],
+                    "head_speed_m_s": float(row["head_speed_m_s"]),
+                    "reference_head_speed_m_s": reference,
+                    "relative_difference": float(row["head_speed_m_s"]) / reference - 1.0,
                 }
             )
     return pd.DataFrame(rows)
@@ -627,6 +659,13 @@ def run(
     ramp = ramp_study(params, progress)
     activation = activation_table(res)
     t22, t23 = table_2_2(res), table_2_3(res)
+    convergence = convergence_table(params, res)
+    at_default = convergence[convergence["kernel_rtol"] == 1e-10]
+    report.notes.append(
+        "Kernel optima at 15 N m against the reference solver at rtol 1e-12: largest relative v_h difference "
+        f"{float(at_default['relative_difference'].abs().max()):.1e} (requirement: 1e-6); convergence with the "
+        "kernel's tolerance in ch2_kernel_convergence."
+    )
 
     report.figures += figures(res, activation, out)
     compare(report, res, t22, t23, activation, sens, ramp, torques)
@@ -660,6 +699,7 @@ def run(
             "ch2_ramp_patterns": optima_frame(ramp),
             "fig2_5_holding_torque": res.locked,
             "fig2_7_activation_timing": activation,
+            "ch2_kernel_convergence": convergence,
         }
     )
     atomic_write(out / "ch2_sweep_grid.parquet", lambda tmp: res.grid.to_parquet(tmp, index=False))
