@@ -193,9 +193,9 @@ def make_wrist_action(
     for option, value in given.items():
         if value is not None and option not in uses[action]:
             raise ActuationError(f"{option}: not used by wrist action {action}")
-    for option in sorted(required[action]):
-        if given[option] is None:
-            raise ActuationError(f"{option}: required by wrist action {action}")
+    missing = sorted(option for option in required[action] if given[option] is None)
+    if missing:
+        raise ActuationError(f"{', '.join(missing)}: required by wrist action {action}")
     if action == "NW":
         return NaturalRelease()
     assert wrist_torque_Nm is not None

@@ -107,6 +107,14 @@ def params_from_options(options: dict[str, Any]) -> NormalizedParams:
 
 def simulate_normalized_command(options: dict[str, Any], write_outputs: Callable[[Any, dict[str, Any]], None]) -> None:
     """Run ``simulate`` for the normalized model and write its outputs like any other swing's."""
+    write_outputs(normalized_swing_from_options(options), options)
+    written = [str(p) for p in (options.get("plot_file"), options.get("csv_file")) if p is not None]
+    if written:
+        click.echo(f"wrote {', '.join(written)}", err=True)
+
+
+def normalized_swing_from_options(options: dict[str, Any]) -> Any:
+    """The normalized swing the ``simulate``-style options describe (also used by ``animate``)."""
     for dest, default in UNUSED.items():
         if options.get(dest) != default:
             flag = "--" + dest.replace("_", "-")
@@ -117,16 +125,12 @@ def simulate_normalized_command(options: dict[str, Any], write_outputs: Callable
             "(use --wrist-torque-ratio)"
         )
     params = params_from_options(options)
-    result = simulate_normalized(
+    return simulate_normalized(
         params,
         shoulder=options.get("shoulder_torque"),
         criterion=options.get("criterion", "maximum"),
         tolerances=Tolerances(rtol=options["rtol"], atol=options["rtol"]),
     )
-    write_outputs(result, options)
-    written = [str(p) for p in (options.get("plot_file"), options.get("csv_file")) if p is not None]
-    if written:
-        click.echo(f"wrote {', '.join(written)}", err=True)
 
 
 __all__ = ["normalized_options", "simulate_normalized_command", "wants_normalized"]

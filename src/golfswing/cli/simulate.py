@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -9,7 +10,7 @@ import click
 
 from golfswing.analysis.criteria import CRITERIA
 from golfswing.api import simulate as simulate_api
-from golfswing.cli.normalized import normalized_options, simulate_normalized_command, wants_normalized
+from golfswing.cli.normalized import normalized_options, normalized_swing_from_options, wants_normalized
 from golfswing.cli.options import (
     dumps,
     load_params_option,
@@ -41,36 +42,62 @@ def write_outputs(result: SwingResult, options: dict[str, Any]) -> None:
     click.echo(dumps(result.to_dict()) if options["as_json"] else result.summary())
 
 
-@click.command()
-@params_options
-@click.option(
-    "--model",
-    type=click.Choice(sorted(MODEL_TYPES)),
-    default=None,
-    help="Model family; default: the one the parameters are for.",
-)
-@wrist_options
-@shoulder_options
-@normalized_options
-@click.option(
-    "--criterion", type=click.Choice(list(CRITERIA)), default="maximum", show_default=True, help="Impact criterion."
-)
-@click.option("--rtol", type=float, default=Tolerances().rtol, show_default=True, help="Integrator relative tolerance.")
-@output_options
-def simulate(**options: Any) -> None:
-    """Simulate one downswing to impact and report head speed, ball position and energy."""
+def swing_options(function: Callable[..., Any]) -> Callable[..., Any]:
+    """Every option that describes one swing (shared by ``simulate`` and ``animate``)."""
+    for decorator in reversed(
+        [
+            params_options,
+            click.option(
+                "--model",
+                type=click.Choice(sorted(MODEL_TYPES)),
+                default=None,
+                help="Model family; default: the one the parameters are for.",
+            ),
+            wrist_options,
+            shoulder_options,
+            normalized_options,
+            click.option(
+                "--criterion",
+                type=click.Choice(list(CRITERIA)),
+                default="maximum",
+                show_default=True,
+                help="Impact criterion.",
+            ),
+            click.option(
+                "--rtol",
+                type=float,
+                default=Tolerances().rtol,
+                show_default=True,
+                help="Integrator relative tolerance.",
+            ),
+        ]
+    ):
+        function = decorator(function)
+    return function
+
+
+def swing_from_options(options: dict[str, Any]) -> SwingResult:
+    """The swing that :func:`swing_options`' values describe."""
     if wants_normalized(options):
-        return simulate_normalized_command(options, write_outputs)
+        return normalized_swing_from_options(options)
     params = load_params_option(options["preset"], options["params_file"], default="lampsa-driver")
     if options["model"] is not None and options["model"] != params.model:
         raise click.UsageError(f"--model {options['model']}: the parameters are for the {params.model!r} model")
-    result = simulate_api(
+    return simulate_api(
         params,
         wrist=wrist_from_options(options),
         shoulder=shoulder_from_options(options),
         criterion=options["criterion"],
         tolerances=Tolerances(rtol=options["rtol"], atol=options["rtol"]),
     )
+
+
+@click.command()
+@swing_options
+@output_options
+def simulate(**options: Any) -> None:
+    """Simulate one downswing to impact and report head speed, ball position and energy."""
+    result = swing_from_options(options)
     write_outputs(result, options)
     if options["csv_file"] is None and options["plot_file"] is None:
         return

@@ -9,6 +9,7 @@ and listed here with their captions.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from dataclasses import dataclass, field
@@ -19,6 +20,8 @@ from golfswing.io import atomic_write, atomic_write_text
 
 if TYPE_CHECKING:
     import pandas as pd
+
+CHAPTER_FILE = "chapter.json"
 
 
 @dataclass(frozen=True)
@@ -135,8 +138,43 @@ class ChapterReport:
         frame = self.comparison_frame()
         if len(frame):
             atomic_write(out / "comparison.csv", lambda tmp: frame.to_csv(tmp, index=False))
-        atomic_write_text(out / "comparison.json", json.dumps([c.row() for c in self.comparisons], default=str))
+        atomic_write_text(out / "comparison.json", json.dumps([c.row() for c in self.comparisons], default=_plain))
+        atomic_write_text(out / CHAPTER_FILE, json.dumps(self._manifest(), indent=1, default=_plain))
         return atomic_write_text(out / "report.md", self.markdown())
+
+    def _manifest(self) -> dict[str, object]:
+        return {
+            "chapter": self.chapter,
+            "title": self.title,
+            "comparisons": [dataclasses.asdict(c) for c in self.comparisons],
+            "figures": [dataclasses.asdict(f) for f in self.figures],
+            "tables": list(self.tables),
+            "decisions": self.decisions,
+            "notes": self.notes,
+        }
+
+    @classmethod
+    def load(cls, out_dir: str | Path) -> ChapterReport:
+        """Read back a report that :meth:`write` put in ``out_dir`` (tables from their CSV files)."""
+        import pandas as pd
+
+        out = Path(out_dir)
+        data = json.loads((out / CHAPTER_FILE).read_text())
+        return cls(
+            chapter=data["chapter"],
+            title=data["title"],
+            comparisons=[Comparison(**c) for c in data["comparisons"]],
+            figures=[Figure(**f) for f in data["figures"]],
+            tables={name: pd.read_csv(out / f"{name}.csv") for name in data["tables"]},
+            decisions=list(data["decisions"]),
+            notes=list(data["notes"]),
+        )
+
+
+def _plain(value: object) -> object:
+    """numpy scalars as Python numbers and booleans, anything else as text (for JSON)."""
+    item = getattr(value, "item", None)
+    return item() if callable(item) else str(value)
 
 
 def _fmt(value: object) -> str:

@@ -1,0 +1,267 @@
+"""Every chapter at once: one folder, one ``index.html``, one ``report.md``.
+
+Each chapter runs into ``DIR/<chapter>/``; a fingerprint of the package's
+source and presets is stored beside it, so a re-run with the same inputs
+reuses finished chapters (``force`` runs them again).  The index puts every
+comparison table (relative differences coloured by tolerance), figure,
+animation and table link on one page, with the modelling decisions and the
+software versions.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import html
+import importlib.metadata
+import platform
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from golfswing.errors import GolfswingError
+from golfswing.io import atomic_write_text
+from golfswing.reproduction import CHAPTERS, run_chapter
+from golfswing.reproduction.report import CHAPTER_FILE, ChapterReport, Comparison
+
+FINGERPRINT_FILE = ".fingerprint"
+ANIMATION_FILE = "animation.gif"
+
+DECISIONS = [
+    "Swing plane inclined by phi; X along the target line, Y up the plane, shoulder at the origin; "
+    "gravity g sin(phi) along -Y with g = 9.81 m/s^2.",
+    "theta1/alpha: arm angle from +X counter-clockwise; theta2/beta: club angle relative to the arm; "
+    "shaft vertical at theta1 + theta2 = 270 deg.",
+    "v_h is the X component of the head velocity; the ball position is the head's X at impact.",
+    "Phase 1 holds the wrist locked with the holding torque computed at every instant; natural release "
+    "is where it crosses zero from positive to negative.",
+    "Release, torque switches and impact are roots of event functions on the integrator's dense solution; "
+    "the integrator restarts at every switch and torque breakpoint.",
+    "K4 uses a head mass of 0.205 kg for the Lampsa driver (Table 2-1 has none; Table 2-2 implies it).",
+    "Chapter 3's measured torques are not printed, so Chapter 3 runs on a documented subject-like driver; "
+    "its findings (orderings, sizes) are compared, not its exact numbers.",
+    "Chapter 5's virtual golfers use J1h = m a1^2 / 3 (uniform arm) and impact at head X = 0.",
+]
+
+
+@dataclass
+class FullReport:
+    """What :func:`reproduce_all` produced."""
+
+    out_dir: Path
+    chapters: dict[str, ChapterReport]
+    reused: list[str]
+    animations: dict[str, str]
+    seconds: dict[str, float]
+    index_html: Path
+    report_md: Path
+    failures: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def outside_tolerance(self) -> list[tuple[str, Comparison]]:
+        return [(k, c) for k, r in self.chapters.items() for c in r.comparisons if c.within_tolerance is False]
+
+
+def source_fingerprint() -> str:
+    """Hash of the package's code and presets: same hash, same results."""
+    root = Path(__file__).resolve().parents[1]
+    digest = hashlib.sha256()
+    for path in sorted(root.rglob("*")):
+        if path.suffix in {".py", ".toml"} and "__pycache__" not in path.parts:
+            digest.update(str(path.relative_to(root)).encode())
+            digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
+def software_versions() -> dict[str, str]:
+    """Versions of Python and of the libraries results depend on."""
+    versions = {"python": platform.python_version(), "platform": platform.platform()}
+    for name in ("golfswing", "numpy", "scipy", "sympy", "numba", "pandas", "matplotlib", "control", "click"):
+        try:
+            versions[name] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
+            versions[name] = "not installed"
+    return versions
+
+
+def _chapter_animation(chapter: str, path: Path) -> bool:
+    """Animate the chapter's representative swing; False where the chapter has none."""
+    from golfswing import simulate
+    from golfswing.params.presets import preset_names
+    from golfswing.visualisation.animation import animate_swing
+
+    presets = set(preset_names())
+    if chapter == "ch2":
+        result = simulate(preset="lampsa-driver")
+    elif chapter == "ch3" and "driver" in presets:
+        from golfswing.actuation.wrist import ActiveWrist, WristTorque
+
+        result = simulate(preset="driver", wrist=ActiveWrist(WristTorque(8.0, slope_Nm_s=80.0), onset_deg=210.0))
+    elif chapter == "ch4" and "ch4-golfer" in presets:
+        from golfswing.params.presets import load_preset
+        from golfswing.simulation.normalized import simulate_normalized
+
+        result = simulate_normalized(load_preset("ch4-golfer"))  # type: ignore[arg-type]
+    elif chapter == "ch5":
+        golfer = next((p for p in sorted(presets) if p.lower() in {"golfer-h1", "h1"}), None)
+        if golfer is None:
+            return False
+        result = simulate(preset=golfer, criterion="stance-center")
+    else:
+        return False
+    animate_swing(result, path, frames=48, fps=12)
+    return True
+
+
+def reproduce_all(
+    out_dir: str | Path,
+    chapters: Sequence[str] | None = None,
+    force: bool = False,
+    progress: bool = False,
+    animations: bool = True,
+    log: Callable[[str], None] | None = None,
+) -> FullReport:
+    """Run (or reuse) every chapter's study and write ``index.html`` and ``report.md`` into ``out_dir``."""
+    out = Path(out_dir)
+    wanted = list(CHAPTERS) if chapters is None else list(chapters)
+    unknown = [c for c in wanted if c not in CHAPTERS]
+    if unknown:
+        raise GolfswingError(f"chapter {unknown[0]!r}: unknown (expected: {', '.join(CHAPTERS)})")
+    fingerprint = source_fingerprint()
+    reports: dict[str, ChapterReport] = {}
+    reused: list[str] = []
+    gifs: dict[str, str] = {}
+    seconds: dict[str, float] = {}
+    from tqdm import tqdm
+
+    bar = tqdm(wanted, desc="reproduce", unit="chapter", disable=not progress)
+    for chapter in bar:
+        bar.set_postfix_str(chapter)
+        folder = out / chapter
+        stamp = folder / FINGERPRINT_FILE
+        start = time.perf_counter()
+        if not force and stamp.is_file() and stamp.read_text() == fingerprint and (folder / CHAPTER_FILE).is_file():
+            reports[chapter] = ChapterReport.load(folder)
+            reused.append(chapter)
+        else:
+            if stamp.exists():
+                stamp.unlink()
+            reports[chapter] = run_chapter(chapter, folder, progress=False)
+            if animations:
+                _chapter_animation(chapter, folder / ANIMATION_FILE)
+            atomic_write_text(stamp, fingerprint)
+        if (folder / ANIMATION_FILE).is_file():
+            gifs[chapter] = f"{chapter}/{ANIMATION_FILE}"
+        seconds[chapter] = time.perf_counter() - start
+        if log is not None:
+            state = "reused" if chapter in reused else f"{seconds[chapter]:.1f} s"
+            log(f"{chapter}: {reports[chapter].title} ({state})")
+    versions = software_versions()
+    index = atomic_write_text(out / "index.html", render_index(reports, gifs, versions, reused))
+    report_md = atomic_write_text(out / "report.md", render_markdown(reports, gifs, versions))
+    return FullReport(out, reports, reused, gifs, seconds, index, report_md)
+
+
+def _cell(value: object) -> str:
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return html.escape(str(value))
+
+
+def _comparison_rows(report: ChapterReport) -> str:
+    rows = []
+    for c in report.comparisons:
+        rel = c.relative_difference
+        state = {True: "ok", False: "bad", None: "na"}[c.within_tolerance]
+        rel_text = "" if rel is None else f"{100 * rel:+.3f} %"
+        tol = "" if c.tolerance is None else f"±{100 * c.tolerance:g} %"
+        verdict = {"ok": "within", "bad": "outside", "na": ""}[state]
+        rows.append(
+            f'<tr class="{state}"><td>{_cell(c.quantity)}</td><td>{_cell(c.dissertation)}</td>'
+            f"<td>{_cell(c.ours)}</td><td>{_cell(c.unit)}</td><td>{rel_text}</td><td>{tol}</td>"
+            f"<td>{verdict}</td><td>{_cell(c.note)}</td></tr>"
+        )
+    return "\n".join(rows)
+
+
+STYLE = """
+body{font-family:system-ui,sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;margin:1em 0;font-size:0.9em}
+td,th{border:1px solid #ccc;padding:3px 8px;text-align:left;vertical-align:top}
+th{background:#f0f0f0}
+tr.ok td:nth-child(5),tr.ok td:nth-child(7){background:#d9f2d9}
+tr.bad td:nth-child(5),tr.bad td:nth-child(7){background:#f8d0d0}
+tr.na td:nth-child(5){background:#f4f4f4}
+figure{display:inline-block;margin:0.5em;max-width:48%;vertical-align:top}
+figure img{max-width:100%;border:1px solid #ddd}
+figcaption{font-size:0.85em;color:#555}
+.summary{background:#f7f7fb;border:1px solid #dde;padding:0.5em 1em}
+"""
+
+
+def render_index(
+    reports: dict[str, ChapterReport], gifs: dict[str, str], versions: dict[str, str], reused: Sequence[str]
+) -> str:
+    """The whole report as one HTML page (figures beside it in the chapter folders)."""
+    total = sum(len(r.comparisons) for r in reports.values())
+    bad = sum(1 for r in reports.values() for c in r.comparisons if c.within_tolerance is False)
+    parts = [
+        "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
+        "<title>golfswing: reproduction of the dissertation</title>",
+        f"<style>{STYLE}</style></head><body>",
+        "<h1>golfswing: the dissertation reproduced</h1>",
+        f"<p class='summary'>{len(reports)} chapters, {total} numbers and findings compared, "
+        f"{bad} outside their tolerance. Green: within tolerance; red: outside; grey: no tolerance "
+        "(a finding or a number the dissertation gives without one).</p>",
+        "<ul>" + "".join(f"<li><a href='#{k}'>{k}: {html.escape(r.title)}</a></li>" for k, r in reports.items())
+        + "<li><a href='#decisions'>Modelling decisions</a></li><li><a href='#versions'>Software</a></li></ul>",
+    ]  # fmt: skip
+    for key, report in reports.items():
+        parts.append(f"<section id='{key}'><h2>{key}: {html.escape(report.title)}</h2>")
+        if key in reused:
+            parts.append("<p><em>Reused from a previous run with the same inputs.</em></p>")
+        parts.append(f"<p><a href='{key}/report.md'>{key}/report.md</a></p>")
+        if report.comparisons:
+            parts.append(
+                "<table class='comparison'><tr><th>quantity</th><th>dissertation</th><th>ours</th><th>unit</th>"
+                "<th>rel. diff</th><th>tolerance</th><th>verdict</th><th>note</th></tr>"
+                + _comparison_rows(report)
+                + "</table>"
+            )
+        if key in gifs:
+            parts.append(f"<figure><img src='{gifs[key]}' alt='{key} swing animation'>"
+                         f"<figcaption>{key}: animated swing</figcaption></figure>")  # fmt: skip
+        for fig in report.figures:
+            parts.append(f"<figure><img src='{key}/{html.escape(fig.filename)}' alt='{html.escape(fig.caption)}'>"
+                         f"<figcaption>{html.escape(fig.caption)}</figcaption></figure>")  # fmt: skip
+        for name, table in report.tables.items():
+            parts.append(f"<h3>{html.escape(name)}</h3><p><a href='{key}/{name}.csv'>CSV</a> · "
+                         f"<a href='{key}/{name}.parquet'>Parquet</a> ({len(table)} rows)</p>")  # fmt: skip
+            parts.append(table.head(25).to_html(index=False, classes="data", float_format=lambda v: f"{v:.6g}"))
+        if report.decisions:
+            parts.append("<h3>Decisions</h3><ul>" + "".join(f"<li>{html.escape(d)}</li>" for d in report.decisions)
+                         + "</ul>")  # fmt: skip
+        if report.notes:
+            parts.append("<h3>Notes</h3><ul>" + "".join(f"<li>{html.escape(n)}</li>" for n in report.notes) + "</ul>")
+        parts.append("</section>")
+    parts.append("<section id='decisions'><h2>Modelling decisions</h2><ul>")
+    parts += [f"<li>{html.escape(d)}</li>" for d in DECISIONS]
+    parts.append("</ul></section><section id='versions'><h2>Software</h2><table>")
+    parts += [f"<tr><th>{html.escape(k)}</th><td>{html.escape(v)}</td></tr>" for k, v in versions.items()]
+    parts.append("</table></section></body></html>")
+    return "\n".join(parts)
+
+
+def render_markdown(reports: dict[str, ChapterReport], gifs: dict[str, str], versions: dict[str, str]) -> str:
+    """All chapters' report.md in one file, links pointing into the chapter folders."""
+    lines = ["# golfswing: the dissertation reproduced", ""]
+    for key, report in reports.items():
+        text = report.markdown()
+        text = text.replace("](", f"]({key}/").replace(f"]({key}/http", "](http")
+        text = text.replace("\n# ", "\n## ", 1) if text.startswith("\n# ") else "#" + text
+        lines += [text, ""]
+        if key in gifs:
+            lines += [f"![{key} swing animation]({gifs[key]})", ""]
+    lines += ["# Modelling decisions", ""] + [f"- {d}" for d in DECISIONS] + ["", "# Software", ""]
+    lines += [f"- {k}: {v}" for k, v in versions.items()]
+    return "\n".join(lines) + "\n"
