@@ -6,11 +6,19 @@
 - :mod:`controller`: the impedance controller (eq 5-10) with limits and fault stops;
 - :mod:`motor`: the direct-drive motor's driver (PI velocity loop, torque limit);
 - :mod:`plant`: the robot (arm, motor, passive wrist with stopper, club, brake) simulated at 10 kHz;
-- :mod:`closed_loop`: the sampled-data loop plant -> sensors -> controller -> driver.
+- :mod:`closed_loop`: the sampled-data loop plant -> sensors -> controller -> driver;
+- :mod:`golfers`: the virtual golfers H1, H2, H3 (flexible model with the golfer's arm);
+- :mod:`experiments`: :func:`emulate`, robot against golfer, tracking errors and peaks.
+
+>>> from golfswing.robot import emulate
+>>> run = emulate("H3", period_ms=4.0)          # doctest: +SKIP
+>>> run.tracking["alpha_rate_rad_s"], run.golfer_peaks, run.plot("h3.png")  # doctest: +SKIP
 """
 
 from golfswing.robot.controller import ControllerStep, ImpedanceConfig, ImpedanceController
 from golfswing.robot.estimator import KalmanDesign, VelocityKalmanFilter
+from golfswing.robot.experiments import Emulation, RobotConfig, emulate
+from golfswing.robot.golfers import GOLFERS, VirtualGolfer, simulate_golfer
 from golfswing.robot.interface import Command, Measurement, RobotIO
 from golfswing.robot.motor import VelocityDriver
 from golfswing.robot.sensors import (
@@ -23,13 +31,16 @@ from golfswing.robot.sensors import (
 )
 
 __all__ = [
+    "GOLFERS",
     "Command",
     "ControllerStep",
+    "Emulation",
     "ImpedanceConfig",
     "ImpedanceController",
     "KalmanDesign",
     "Measurement",
     "OneAxisForceSensor",
+    "RobotConfig",
     "RobotIO",
     "RotarySensor",
     "SensorBank",
@@ -38,4 +49,7 @@ __all__ = [
     "SixAxisForceSensor",
     "VelocityDriver",
     "VelocityKalmanFilter",
+    "VirtualGolfer",
+    "emulate",
+    "simulate_golfer",
 ]

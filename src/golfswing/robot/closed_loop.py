@@ -10,22 +10,26 @@ everything for the analyses.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from golfswing.errors import ParameterError
 from golfswing.robot.controller import ControllerStep, ImpedanceController
 from golfswing.robot.interface import Command, Measurement, RobotIO
 from golfswing.robot.plant import PlantSample, RobotPlant
-from golfswing.robot.sensors import SensorBank
+from golfswing.robot.sensors import SensorBank, SensorTruth
 
 
 class SimulatedRobot:
     """The robot plant seen through its sensors, one control period per ``write``.
 
-    The plant is also logged every ``log_step_s`` (a whole number of plant
-    steps dividing the period) for time histories finer than the period.
+    With the suite's ``force_averaging`` the force readings are the mean over
+    the plant steps of the period just ended.  The plant is also logged every
+    ``log_step_s`` (rounded to a whole number of plant steps dividing the
+    period) for time histories finer than the period.
     """
 
     def __init__(
@@ -39,22 +43,40 @@ class SimulatedRobot:
         self.sensors = sensors
         self.period_s = period_s
         step = plant.hardware.step_s
-        chunk = max(1, min(round(log_step_s / step), round(period_s / step)))
-        while round(period_s / step) % chunk:
-            chunk -= 1
-        self._chunk_s = chunk * step
-        self._chunks = round(period_s / step) // chunk
+        self._steps = round(period_s / step)
+        if self._steps < 1 or abs(self._steps * step - period_s) > 1e-9:
+            raise ParameterError(f"control period {period_s!r} s: must be a whole number of plant steps of {step!r} s")
+        self._log_every = max(1, min(round(log_step_s / step), self._steps))
+        self._force_sum = np.zeros(3)
+        self._force_count = 0
         self.log: list[PlantSample] = [plant.sample()]
 
-    def read(self) -> Measurement:
+    def _truth(self) -> SensorTruth:
         six, one = self.sensors.suite.six_axis, self.sensors.suite.one_axis
-        return self.sensors.measure(self.plant.sensor_truth(six.mass_kg, one.lever_arm_m))
+        return self.plant.sensor_truth(six.mass_kg, one.lever_arm_m)
+
+    def read(self) -> Measurement:
+        truth = self._truth()
+        if self.sensors.suite.force_averaging and self._force_count:
+            fx, fy, fn = self._force_sum / self._force_count
+            truth = dataclasses.replace(truth, sensor_force_xy_N=(float(fx), float(fy)), stopper_force_N=float(fn))
+        self._force_sum[:] = 0.0
+        self._force_count = 0
+        return self.sensors.measure(truth)
 
     def write(self, command: Command) -> None:
-        self.plant.apply(command)
-        for _ in range(self._chunks):
-            self.plant.advance(self._chunk_s)
-            self.log.append(self.plant.sample())
+        plant = self.plant
+        plant.apply(command)
+        step = plant.hardware.step_s
+        averaging = self.sensors.suite.force_averaging
+        for k in range(1, self._steps + 1):
+            plant.advance(step)
+            if averaging:
+                truth = self._truth()
+                self._force_sum += (*truth.sensor_force_xy_N, truth.stopper_force_N)
+                self._force_count += 1
+            if k % self._log_every == 0 or k == self._steps:
+                self.log.append(plant.sample())
 
 
 @dataclass

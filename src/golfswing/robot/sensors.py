@@ -193,14 +193,21 @@ class SensorSuite:
     encoder: RotarySensor = RotarySensor("encoder", 9000, absolute=False)
     six_axis: SixAxisForceSensor = SixAxisForceSensor()
     one_axis: OneAxisForceSensor = OneAxisForceSensor()
+    #: The force receivers (the 6-axis sensor's DSP board, the load cell's amplifier and A/D) deliver the
+    #: mean force over the control period, an anti-aliasing decimation filter; False samples the force
+    #: at the instant of the sample, as an unfiltered A/D would.
+    force_averaging: bool = True
+
+    _SENSORS = ("resolver", "encoder", "six_axis", "one_axis")
 
     def ideal(self) -> SensorSuite:
-        """The same sensors made perfect (same masses and lever arm)."""
-        return SensorSuite(*(dataclasses.replace(getattr(self, f.name), ideal=True) for f in dataclasses.fields(self)))
+        """The same sensors made perfect: no noise, no quantization, no saturation (same masses, lever arm)."""
+        perfect = {name: dataclasses.replace(getattr(self, name), ideal=True) for name in self._SENSORS}
+        return dataclasses.replace(self, **perfect)
 
     @property
     def is_ideal(self) -> bool:
-        return all(getattr(self, f.name).ideal for f in dataclasses.fields(self))
+        return all(getattr(self, name).ideal for name in self._SENSORS)
 
 
 class SensorBank:

@@ -1,0 +1,392 @@
+"""Robot versus virtual golfer (section 5.5): one emulation experiment and its results.
+
+:func:`emulate` simulates a golfer's own swing (:mod:`golfers`), then the robot
+swinging the same club under the impedance controller at a control period of
+1, 4 or 10 ms (or any whole number of plant steps), and compares the two: time
+histories of the arm and club angles and rates (Figures 5-12..5-15), the
+tracking errors until impact (RMS and maximum of alpha, alpha', beta, beta')
+and the peak rates.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from golfswing.actuation.profiles import TorqueProfile
+from golfswing.errors import ParameterError
+from golfswing.models.base import ARM, WRIST
+from golfswing.models.flexible import FlexibleSwingModel
+from golfswing.params.flexible import FlexibleParams
+from golfswing.robot.closed_loop import LoopLog, SimulatedRobot, run_closed_loop
+from golfswing.robot.controller import CHAPTER5_SHOULDER_TORQUE, ImpedanceConfig, ImpedanceController
+from golfswing.robot.golfers import GOLFERS, VirtualGolfer, robot_params, simulate_golfer
+from golfswing.robot.plant import HeadDrag, PlantSample, RobotHardware, RobotPlant
+from golfswing.robot.sensors import SensorBank, SensorSuite
+from golfswing.simulation.result import SwingResult
+
+if TYPE_CHECKING:
+    import pandas as pd
+    from matplotlib.figure import Figure
+
+#: The signals compared, with their units in the output keys.
+SIGNALS: dict[str, str] = {
+    "alpha_rad": "arm angle alpha",
+    "alpha_rate_rad_s": "arm rate alpha'",
+    "beta_rad": "club angle beta (relative to the arm)",
+    "beta_rate_rad_s": "club rate beta'",
+}
+
+
+@dataclass(frozen=True)
+class RobotConfig:
+    """The robot side of an experiment: its club model, hardware, sensors and noise seed.
+
+    ``params`` default: the ``robot-club`` preset (Table 5-1, J1r = 0.082 kg m^2).
+    ``wrist_viscosity_compensation`` adds c beta' to the load cell's N_r (see
+    :mod:`golfswing.robot.controller`); False uses eq 5-11 as printed.
+    """
+
+    params: FlexibleParams | None = None
+    hardware: RobotHardware = field(default_factory=RobotHardware)
+    sensors: SensorSuite = field(default_factory=SensorSuite)
+    seed: int = 0
+    wrist_viscosity_compensation: bool = True
+    velocity_limit_rad_s: float = 40.0
+
+    def robot_params(self) -> FlexibleParams:
+        return robot_params() if self.params is None else self.params
+
+
+@dataclass(frozen=True)
+class RobotRun:
+    """The robot's swing: the plant's log, the controller's log and what happened when."""
+
+    samples: tuple[PlantSample, ...]
+    loop: LoopLog
+    period_s: float
+    events: tuple[tuple[str, float], ...]
+    impact_time_s: float | None
+    impact_state: np.ndarray | None
+    release_time_s: float | None
+
+    @property
+    def stop_reason(self) -> str | None:
+        return self.loop.stop_reason
+
+    def column(self, name: str) -> np.ndarray:
+        """A plant signal at every logged instant: ``time_s``, ``alpha``, ``beta``, ``alpha_rate``,
+        ``beta_rate``, ``motor_torque``, ``reaction_force``, ``reaction_torque``, ``head_x``."""
+        getters = {
+            "time_s": lambda s: s.time_s,
+            "alpha": lambda s: s.q[ARM],
+            "beta": lambda s: s.q[WRIST],
+            "alpha_rate": lambda s: s.qd[ARM],
+            "beta_rate": lambda s: s.qd[WRIST],
+            "motor_torque": lambda s: s.motor_torque_Nm,
+            "reaction_force": lambda s: s.reaction_force_N,
+            "reaction_torque": lambda s: s.reaction_torque_Nm,
+            "head_x": lambda s: s.head_x_m,
+        }
+        return np.array([getters[name](s) for s in self.samples])
+
+
+@dataclass(frozen=True)
+class Emulation:
+    """The robot emulating one golfer at one control period."""
+
+    golfer: VirtualGolfer
+    golfer_arm_inertia_kg_m2: float
+    robot_arm_inertia_kg_m2: float
+    period_s: float
+    ideal_sensors: bool
+    seed: int
+    head_drag: HeadDrag | None
+    golfer_swing: SwingResult
+    robot: RobotRun
+
+    # -- histories ---------------------------------------------------------------
+    @cached_property
+    def _histories(self) -> dict[str, np.ndarray]:
+        robot = self.robot
+        t = robot.column("time_s")
+        n = self.golfer_swing.model.n_dof
+        t_golfer_end = self.golfer_swing.impact.time_s
+        golfer = np.full((len(t), 2 * n), math.nan)
+        for k, time in enumerate(t):
+            if time <= t_golfer_end:
+                golfer[k] = self.golfer_swing.state_at(float(time))[: 2 * n]
+        records = robot.loop.records
+        command_times = np.array([r.measurement.time_s for r in records])
+        references = np.array([r.command.velocity_rad_s for r in records])
+        index = np.searchsorted(command_times, t, side="right") - 1
+        reference = np.where(index >= 0, references[np.clip(index, 0, None)], 0.0)
+        return {
+            "time_s": t,
+            "golfer_alpha": golfer[:, ARM],
+            "robot_alpha": robot.column("alpha"),
+            "golfer_beta": golfer[:, WRIST],
+            "robot_beta": robot.column("beta"),
+            "golfer_alpha_rate": golfer[:, n + ARM],
+            "robot_alpha_rate": robot.column("alpha_rate"),
+            "golfer_beta_rate": golfer[:, n + WRIST],
+            "robot_beta_rate": robot.column("beta_rate"),
+            "reference_rate": reference,
+            "motor_torque": robot.column("motor_torque"),
+            "reaction_force": robot.column("reaction_force"),
+            "reaction_torque": robot.column("reaction_torque"),
+        }
+
+    def to_pandas(self) -> pd.DataFrame:
+        """Golfer and robot side by side, indexed by ``time_s``; angles in rad and deg, rates in rad/s.
+
+        The golfer's columns are NaN after the golfer's impact; ``reference_rate``
+        is the velocity command held over each control period.
+        """
+        import pandas as pd
+
+        frame = pd.DataFrame(self._histories).set_index("time_s")
+        for who in ("golfer", "robot"):
+            for angle in ("alpha", "beta"):
+                frame[f"{who}_{angle}_deg"] = np.degrees(frame[f"{who}_{angle}"])
+        return frame
+
+    @property
+    def comparison_end_s(self) -> float:
+        """Errors are measured up to the first of the two impacts."""
+        robot_end = self.robot.impact_time_s if self.robot.impact_time_s is not None else math.inf
+        return min(self.golfer_swing.impact.time_s, robot_end)
+
+    def _pairs(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        h = self._histories
+        keep = h["time_s"] <= self.comparison_end_s + 1e-12
+        return {
+            "alpha_rad": (h["robot_alpha"][keep], h["golfer_alpha"][keep]),
+            "alpha_rate_rad_s": (h["robot_alpha_rate"][keep], h["golfer_alpha_rate"][keep]),
+            "beta_rad": (h["robot_beta"][keep], h["golfer_beta"][keep]),
+            "beta_rate_rad_s": (h["robot_beta_rate"][keep], h["golfer_beta_rate"][keep]),
+        }
+
+    @cached_property
+    def tracking(self) -> dict[str, dict[str, float]]:
+        """Per signal: RMS and maximum of |robot - golfer| until impact, and the maximum over the golfer's peak."""
+        out: dict[str, dict[str, float]] = {}
+        for key, (robot, golfer) in self._pairs().items():
+            error = robot - golfer
+            peak = float(np.nanmax(np.abs(golfer)))
+            worst = float(np.nanmax(np.abs(error)))
+            out[key] = {
+                "rms": float(np.sqrt(np.nanmean(error**2))),
+                "max": worst,
+                "max_over_golfer_peak": worst / peak if peak > 0 else math.nan,
+            }
+        return out
+
+    def tracking_frame(self) -> pd.DataFrame:
+        """:attr:`tracking` as a table, one row per signal."""
+        import pandas as pd
+
+        rows = [{"signal": key, "description": SIGNALS[key], **values} for key, values in self.tracking.items()]
+        return pd.DataFrame(rows)
+
+    @cached_property
+    def golfer_peaks(self) -> dict[str, float]:
+        """The golfer's peak rates over the swing: alpha', beta' and the club's absolute alpha' + beta' (rad/s)."""
+        return _peaks(self.golfer_swing.history["arm_rate"], self.golfer_swing.history["wrist_rate"])
+
+    @cached_property
+    def robot_peaks(self) -> dict[str, float]:
+        """The same peaks for the robot until its impact (rad/s)."""
+        h = self._histories
+        end = self.robot.impact_time_s if self.robot.impact_time_s is not None else math.inf
+        keep = h["time_s"] <= end + 1e-12
+        return _peaks(h["robot_alpha_rate"][keep], h["robot_beta_rate"][keep])
+
+    # -- summaries -----------------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        """The summary the CLI's ``--json`` prints."""
+        impact = self.golfer_swing.impact
+        robot_impact: dict[str, Any] = {"time_s": self.robot.impact_time_s}
+        if self.robot.impact_state is not None:
+            n = self.golfer_swing.model.n_dof
+            y = self.robot.impact_state
+            robot_impact.update(
+                arm_angle_deg=math.degrees(y[ARM]),
+                wrist_angle_deg=math.degrees(y[WRIST]),
+                arm_rate_rad_s=float(y[n + ARM]),
+                wrist_rate_rad_s=float(y[n + WRIST]),
+            )
+        return {
+            "golfer": {
+                "name": self.golfer.name,
+                "arm_mass_kg": self.golfer.arm_mass_kg,
+                "arm_inertia_kg_m2": self.golfer_arm_inertia_kg_m2,
+            },
+            "robot": {
+                "arm_inertia_kg_m2": self.robot_arm_inertia_kg_m2,
+                "period_ms": 1e3 * self.period_s,
+                "ideal_sensors": self.ideal_sensors,
+                "seed": self.seed,
+                "head_drag_area_m2": None if self.head_drag is None else self.head_drag.drag_area_m2,
+                "stop_reason": self.robot.stop_reason,
+                "peak_motor_torque_Nm": float(np.nanmax(np.abs(self._histories["motor_torque"]))),
+            },
+            "tracking": self.tracking,
+            "golfer_peaks": self.golfer_peaks,
+            "robot_peaks": self.robot_peaks,
+            "impact": {
+                "golfer": {
+                    "time_s": impact.time_s,
+                    "arm_angle_deg": impact.arm_angle_deg,
+                    "wrist_angle_deg": impact.wrist_angle_deg,
+                    "arm_rate_rad_s": impact.arm_rate_rad_s,
+                    "wrist_rate_rad_s": impact.wrist_rate_rad_s,
+                    "head_speed_m_s": impact.head_speed_m_s,
+                },
+                "robot": robot_impact,
+            },
+            "compared_until_s": self.comparison_end_s,
+        }
+
+    def summary(self) -> str:
+        """A readable table of the tracking errors and peaks."""
+        d = self.to_dict()
+        lines = [
+            f"golfer {d['golfer']['name']} (J1h = {self.golfer_arm_inertia_kg_m2:.4g} kg m^2) emulated by the robot "
+            f"(J1r = {self.robot_arm_inertia_kg_m2:.4g} kg m^2) at {1e3 * self.period_s:g} ms"
+            + (", ideal sensors" if self.ideal_sensors else ""),
+            f"impact: golfer {d['impact']['golfer']['time_s']:.4f} s, "
+            f"robot {d['impact']['robot']['time_s'] or math.nan:.4f} s",
+            f"{'signal':<18} {'rms':>10} {'max':>10} {'max/peak':>9}",
+        ]
+        for key, v in d["tracking"].items():
+            lines.append(f"{key:<18} {v['rms']:>10.4g} {v['max']:>10.4g} {100 * v['max_over_golfer_peak']:>8.2f}%")
+        g, r = d["golfer_peaks"], d["robot_peaks"]
+        lines.append(f"peak arm rate   golfer {g['arm_rate_rad_s']:.3f}  robot {r['arm_rate_rad_s']:.3f} rad/s")
+        lines.append(f"peak club rate  golfer {g['club_rate_rad_s']:.3f}  robot {r['club_rate_rad_s']:.3f} rad/s")
+        lines.append(f"stop: {d['robot']['stop_reason']}")
+        return "\n".join(lines)
+
+    def plot(self, path: str | None = None) -> Figure:
+        """Angles, rates (golfer vs robot, Figures 5-12..5-15), rate errors, motor torque and interaction."""
+        from golfswing.robot.plots import plot_emulation
+
+        return plot_emulation(self, path)
+
+
+def _peaks(arm_rate: np.ndarray, wrist_rate: np.ndarray) -> dict[str, float]:
+    return {
+        "arm_rate_rad_s": float(np.nanmax(arm_rate)),
+        "club_rate_rad_s": float(np.nanmax(wrist_rate)),
+        "club_absolute_rate_rad_s": float(np.nanmax(np.asarray(arm_rate) + np.asarray(wrist_rate))),
+    }
+
+
+def resolve_golfer(golfer: VirtualGolfer | str | float, arm_inertia_kg_m2: float | None = None) -> VirtualGolfer:
+    """A golfer from a VirtualGolfer, a name (H1, H2, H3) or an arm mass in kg."""
+    if isinstance(golfer, VirtualGolfer):
+        if arm_inertia_kg_m2 is not None:
+            return VirtualGolfer(golfer.name, golfer.arm_mass_kg, arm_inertia_kg_m2)
+        return golfer
+    if isinstance(golfer, str):
+        key = golfer.upper()
+        if key not in GOLFERS:
+            raise ParameterError(f"golfer {golfer!r}: unknown (expected one of: {', '.join(GOLFERS)} or an arm mass)")
+        return resolve_golfer(GOLFERS[key], arm_inertia_kg_m2)
+    return VirtualGolfer.with_arm_mass(float(golfer), arm_inertia_kg_m2)
+
+
+def emulate(
+    golfer: VirtualGolfer | str | float = "H1",
+    period_ms: float = 1.0,
+    *,
+    ideal_sensors: bool = False,
+    seed: int | None = None,
+    head_drag: HeadDrag | None = None,
+    arm_inertia_kg_m2: float | None = None,
+    robot: RobotConfig | None = None,
+    shoulder: TorqueProfile = CHAPTER5_SHOULDER_TORQUE,
+    golfer_swing: SwingResult | None = None,
+    max_time_s: float = 1.5,
+    follow_through_s: float = 0.0,
+) -> Emulation:
+    """Run the robot emulating ``golfer`` at control period ``period_ms`` and compare.
+
+    ``golfer``: H1, H2, H3, a VirtualGolfer or an arm mass (kg); with
+    ``arm_inertia_kg_m2`` the inertia overrides m a1^2 / 3.  ``ideal_sensors``
+    removes noise and quantization; ``seed`` seeds the sensor noise;
+    ``head_drag`` adds air drag on the robot's club head (the golfer
+    simulation has none, as in the dissertation).  ``golfer_swing`` reuses an
+    already simulated golfer.
+
+    >>> from golfswing.robot import emulate
+    >>> run = emulate("H3", period_ms=1.0)
+    >>> run.tracking["alpha_rate_rad_s"]["max_over_golfer_peak"] < 0.05
+    True
+    """
+    config = RobotConfig() if robot is None else robot
+    who = resolve_golfer(golfer, arm_inertia_kg_m2)
+    robot_parameters = config.robot_params()
+    period_s = _period(period_ms, config.hardware.step_s)
+    golfer_j = who.inertia(robot_parameters.arm.length_m)
+    swing = simulate_golfer(who, robot_parameters, shoulder) if golfer_swing is None else golfer_swing
+
+    hardware = config.hardware
+    if head_drag is not None:
+        hardware = dataclasses.replace(hardware, head_drag=head_drag)
+    suite = config.sensors.ideal() if ideal_sensors else config.sensors
+    rng_seed = config.seed if seed is None else seed
+    model = FlexibleSwingModel(robot_parameters)
+    plant = RobotPlant(model, hardware)
+    io = SimulatedRobot(plant, SensorBank(suite, seed=rng_seed, wrist_zero_rad=plant.stopper_angle), period_s)
+    viscosity = robot_parameters.wrist.viscosity_N_m_s_rad if config.wrist_viscosity_compensation else 0.0
+    controller = ImpedanceController(
+        ImpedanceConfig.for_sensors(
+            golfer_j,
+            period_s,
+            suite,
+            shoulder_torque=shoulder,
+            arm_length_m=robot_parameters.arm.length_m,
+            wrist_viscosity_Nms_rad=viscosity,
+            torque_limit_Nm=hardware.driver.torque_limit_Nm,
+            velocity_limit_rad_s=config.velocity_limit_rad_s,
+        )
+    )
+    loop = run_closed_loop(io, controller, max_time_s=max_time_s, follow_through_s=follow_through_s)
+    run = RobotRun(
+        samples=tuple(io.log),
+        loop=loop,
+        period_s=period_s,
+        events=tuple(plant.events),
+        impact_time_s=plant.impact_time,
+        impact_state=plant.impact_state,
+        release_time_s=plant.release_time,
+    )
+    return Emulation(
+        golfer=who,
+        golfer_arm_inertia_kg_m2=golfer_j,
+        robot_arm_inertia_kg_m2=robot_parameters.arm.inertia_about_shoulder_kg_m2,
+        period_s=period_s,
+        ideal_sensors=ideal_sensors,
+        seed=rng_seed,
+        head_drag=head_drag,
+        golfer_swing=swing,
+        robot=run,
+    )
+
+
+def _period(period_ms: float, step_s: float) -> float:
+    if not (isinstance(period_ms, (int, float)) and math.isfinite(period_ms) and period_ms > 0):
+        raise ParameterError(f"control period {period_ms!r} ms: must be a positive number")
+    period_s = period_ms * 1e-3
+    steps = round(period_s / step_s)
+    if steps < 1 or abs(steps * step_s - period_s) > 1e-9:
+        raise ParameterError(
+            f"control period {period_ms!r} ms: must be a whole number of plant steps ({step_s * 1e3:g} ms)"
+        )
+    return steps * step_s
