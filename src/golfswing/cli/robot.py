@@ -1,0 +1,85 @@
+"""``golfswing robot``: the swing robot emulating a virtual golfer (Chapter 5)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import click
+
+from golfswing.cli.options import dumps
+from golfswing.errors import GolfswingError
+from golfswing.io import atomic_write
+from golfswing.robot.experiments import emulate
+from golfswing.robot.golfers import GOLFERS
+from golfswing.robot.plant import HeadDrag
+
+
+@click.command()
+@click.option(
+    "--golfer",
+    type=click.Choice(list(GOLFERS), case_sensitive=False),
+    help="One of the dissertation's golfers (arm 5, 3, 2 kg); default H1 unless --golfer-arm-mass.",
+)
+@click.option("--golfer-arm-mass", "arm_mass", type=float, metavar="KG", help="Golfer's arm mass (kg).")
+@click.option(
+    "--golfer-arm-inertia",
+    "arm_inertia",
+    type=float,
+    metavar="KG_M2",
+    help="Golfer's arm inertia about the shoulder J1h (kg m^2); default m a1^2 / 3.",
+)
+@click.option(
+    "--period-ms", type=float, default=1.0, show_default=True, metavar="MS", help="Control period (ms): 1, 4, 10 ..."
+)
+@click.option("--ideal-sensors", is_flag=True, help="No sensor noise, no quantization.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the sensor noise.")
+@click.option(
+    "--head-drag-area",
+    type=float,
+    metavar="M2",
+    help="Add air drag on the robot's club head with this Cd*A (m^2); the golfer has none.",
+)
+@click.option("--json", "as_json", is_flag=True, help="Print the summary as JSON.")
+@click.option("--plot", "plot_file", type=click.Path(path_type=Path), metavar="FILE.png", help="Write the figure.")
+@click.option("--csv", "csv_file", type=click.Path(path_type=Path), metavar="FILE.csv", help="Write the histories.")
+def robot(**options: Any) -> None:
+    """Run the impedance-controlled robot emulating a golfer and report tracking errors and peak rates."""
+    golfer_name, arm_mass = options["golfer"], options["arm_mass"]
+    if golfer_name is not None and arm_mass is not None:
+        raise GolfswingError("--golfer and --golfer-arm-mass: give one, not both")
+    for option, key in (
+        ("--golfer-arm-mass", "arm_mass"),
+        ("--golfer-arm-inertia", "arm_inertia"),
+        ("--period-ms", "period_ms"),
+    ):
+        value = options[key]
+        if value is not None and not (math.isfinite(value) and value > 0):
+            raise GolfswingError(f"{option} {value!r}: must be a positive number")
+    drag_area = options["head_drag_area"]
+    if drag_area is not None and not (math.isfinite(drag_area) and drag_area >= 0):
+        raise GolfswingError(f"--head-drag-area {drag_area!r}: must not be negative")
+    run = emulate(
+        arm_mass if arm_mass is not None else (golfer_name or "H1"),
+        options["period_ms"],
+        ideal_sensors=options["ideal_sensors"],
+        seed=options["seed"],
+        head_drag=None if drag_area is None else HeadDrag(drag_area_m2=drag_area),
+        arm_inertia_kg_m2=options["arm_inertia"],
+    )
+    plot_file: Path | None = options["plot_file"]
+    csv_file: Path | None = options["csv_file"]
+    if plot_file is not None:
+        run.plot(str(plot_file))
+    if csv_file is not None:
+        table = run.to_pandas()
+        atomic_write(csv_file, lambda tmp: table.to_csv(tmp))
+    click.echo(dumps(run.to_dict()) if options["as_json"] else run.summary())
+    written = [str(p) for p in (plot_file, csv_file) if p is not None]
+    if written:
+        click.echo(f"wrote {', '.join(written)}", err=True)
+
+
+def register(group: click.Group) -> None:
+    group.add_command(robot)
