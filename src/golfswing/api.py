@@ -9,6 +9,7 @@ from golfswing.actuation.wrist import NaturalRelease, WristAction
 from golfswing.analysis.criteria import Criterion
 from golfswing.errors import ParameterError
 from golfswing.models import build_model
+from golfswing.models.shaft_modes import ShaftModes
 from golfswing.params.base import ParameterSet, load_params
 from golfswing.params.normalized import NormalizedParams
 from golfswing.params.presets import load_preset
@@ -50,3 +51,21 @@ def simulate(
         return simulate_normalized(resolved, wrist=wrist, shoulder=shoulder, criterion=criterion, tolerances=tolerances)
     model = build_model(resolved)
     return simulate_swing(model, wrist, shoulder, criterion, tolerances)
+
+
+def shaft_modes(
+    params: ParameterSet | str | Path | None = None, *, preset: str | None = None, n_modes: int | None = None
+) -> ShaftModes:
+    """Bending modes of a flexible club's shaft (eqs 3-23..3-30), as ``golfswing modes`` prints them.
+
+    >>> from golfswing.api import shaft_modes
+    >>> round(shaft_modes(preset="robot-club").frequency_hz[0], 2)
+    5.69
+    """
+    from golfswing.models.flexible import FlexibleSwingModel
+    from golfswing.params.flexible import FlexibleParams
+
+    resolved = resolve_params(params, preset or (None if params is not None else "driver"))
+    if not isinstance(resolved, FlexibleParams):
+        raise ParameterError(f"modes: the parameters are for the {resolved.model!r} model, not a flexible club")
+    return FlexibleSwingModel(resolved, n_modes=n_modes).modes

@@ -21,6 +21,7 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import NDArray
 
+from golfswing.actuation.profiles import parse_torque_spec
 from golfswing.models.base import SwingModel, Vector
 from golfswing.models.generated import load
 from golfswing.models.shaft_modes import ModalIntegrals, ShaftModes, compute_modes, modal_integrals
@@ -57,6 +58,14 @@ class FlexibleSwingModel(SwingModel):
         self.kernel = load(self.n_modes)
         self.p = self._parameter_vector()
         self._dof = 2 + self.n_modes
+        kernel, p = self.kernel.state_derivative_new, self.p
+
+        def state_derivative(y: Vector, tau_shoulder: float, tau_wrist: float, locked: bool) -> Vector:
+            """d/dt of the phase machine's state [Q, Q', W_shoulder, W_wrist, E_dissipated], compiled."""
+            return kernel(y, p, tau_shoulder, tau_wrist, locked)
+
+        # an attribute, not a method: the integrator's hot path saves a bound-method layer
+        self.state_derivative = state_derivative
 
     def _parameter_vector(self) -> Vector:
         prm, mi = self.params, self.integrals
@@ -98,6 +107,13 @@ class FlexibleSwingModel(SwingModel):
         return self._dof
 
     @property
+    def stopper_angle(self) -> float | None:
+        """The wrist stop (rad): the initial beta when the stopper is on, else None."""
+        if not self.params.wrist.stopper:
+            return None
+        return math.radians(self.params.setup.wrist_angle_deg)
+
+    @property
     def head_mass(self) -> float:
         return self.params.head.mass_kg
 
@@ -110,7 +126,34 @@ class FlexibleSwingModel(SwingModel):
         rates = (rates + [0.0] * m)[:m]
         q0 = np.array([math.radians(s.arm_angle_deg), math.radians(s.wrist_angle_deg), *amps])
         qd0 = np.array([s.arm_rate_rad_s, s.wrist_rate_rad_s, *rates])
+        if s.preload_shaft:
+            q0[2:] = self.preloaded_amplitudes(q0, qd0, parse_torque_spec(s.shoulder_torque)(0.0))
         return q0, qd0
+
+    def preloaded_amplitudes(self, q: Vector, qd: Vector, tau_shoulder: float) -> Vector:
+        """Modal amplitudes at which the locked shaft is in equilibrium relative to the grip (q_i'' = 0), m.
+
+        The bending the initial load (shoulder torque, rates, gravity) holds the
+        shaft in, so the swing starts without the ringing of a straight shaft
+        suddenly loaded.  Newton's method with a finite-difference Jacobian; the
+        modal accelerations are nearly linear in the amplitudes.
+        """
+        state = np.array(q, dtype=float)
+
+        def modal_acc(amps: Vector) -> Vector:
+            state[2:] = amps
+            return self.accelerations(state, qd, tau_shoulder, 0.0, True)[0][2:]
+
+        amps = np.zeros(self.n_modes)
+        step = 1e-6
+        for _ in range(20):
+            r = modal_acc(amps)
+            jac = np.column_stack([(modal_acc(amps + step * e) - r) / step for e in np.eye(self.n_modes)])
+            delta = np.linalg.solve(jac, -r)
+            amps = amps + delta
+            if np.abs(delta).max() < 1e-15 + 1e-12 * np.abs(amps).max():
+                break
+        return amps
 
     def _eom(self, q: Vector, qd: Vector) -> tuple[NDArray[np.float64], Vector]:
         mass = np.empty((self._dof, self._dof))
@@ -133,12 +176,6 @@ class FlexibleSwingModel(SwingModel):
             bool(wrist_locked), qdd,
         )  # fmt: skip
         return qdd, float(torque)
-
-    def state_derivative(self, y: Vector, tau_shoulder: float, tau_wrist: float, locked: bool) -> Vector:
-        """d/dt of the phase machine's state [Q, Q', W_shoulder, W_wrist, E_dissipated], compiled."""
-        dy = np.empty_like(y)
-        self.kernel.state_derivative(y, self.p, float(tau_shoulder), float(tau_wrist), bool(locked), dy)
-        return dy
 
     def _head(self, q: Vector, qd: Vector, qdd: Vector | None = None) -> Vector:
         out = np.empty(6)

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 from numpy.typing import NDArray
@@ -134,6 +134,7 @@ def eigenvalues(n: int, mass_ratio: float, inertia_ratio: float) -> Array:
     raise ParameterError(f"shaft modes: found only {len(found)} of {n} eigenvalues below eps L = {z_hi:.1f}")
 
 
+@lru_cache(maxsize=256)
 def compute_modes(
     flexural_rigidity: float,
     mass_per_length: float,
@@ -166,8 +167,16 @@ def compute_modes(
 
 def gauss_nodes(length: float, n: int = _QUADRATURE_NODES) -> tuple[Array, Array]:
     """Gauss-Legendre nodes and weights on [0, length]."""
-    x, w = np.polynomial.legendre.leggauss(n)
+    x, w = _legendre(n)
     return 0.5 * length * (x + 1.0), 0.5 * length * w
+
+
+@lru_cache(maxsize=8)
+def _legendre(n: int) -> tuple[Array, Array]:
+    x, w = np.polynomial.legendre.leggauss(n)
+    x.flags.writeable = False
+    w.flags.writeable = False
+    return x, w
 
 
 @dataclass(frozen=True)

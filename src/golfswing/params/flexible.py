@@ -110,6 +110,10 @@ class FlexibleSetup:
     wrist_rate_rad_s: float = quantity("beta'(0)", bound="any", default=0.0)
     mode_amplitudes_m: tuple[float, ...] = numbers("q_i(0), initial modal amplitudes ([] = straight)", bound="any")
     mode_rates_m_s: tuple[float, ...] = numbers("q_i'(0), initial modal rates ([] = at rest)", bound="any")
+    preload_shaft: bool = flag(
+        "start with the shaft bent as the initial load holds it (q_i'' = 0), not straight: no start-up ringing",
+        default=False,
+    )
     shoulder_torque: str = text(
         "default shoulder torque: N m constant, ramp:PEAK:RISE_S or trapezoid:PEAK:RISE_S:HOLD_S:END_S",
         default="110",
@@ -121,6 +125,8 @@ class FlexibleSetup:
         _as_tuple(self, "mode_rates_m_s")
         if self.plane_inclination_deg > 90.0:
             raise ParameterError("[setup] plane_inclination_deg: must be at most 90")
+        if self.preload_shaft and self.mode_amplitudes_m:
+            raise ParameterError("[setup] preload_shaft: give either preload_shaft = true or mode_amplitudes_m")
 
     @property
     def in_plane_gravity(self) -> float:

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from golfswing.actuation.measured import ProfileWrist
 from golfswing.actuation.profiles import TorqueProfile, parse_torque_spec
 from golfswing.actuation.wrist import (
     ActiveWrist,
@@ -76,6 +77,14 @@ class _Run:
     # -- equations -------------------------------------------------------
     def rhs_factory(self, locked: bool, wrist_torque: Callable[[float], float]):
         model, shoulder, n = self.model, self.shoulder, self.n
+        # A model may offer the whole state derivative compiled (same state layout as below).
+        compiled = getattr(model, "state_derivative", None)
+        if compiled is not None:
+
+            def compiled_rhs(t: float, y: Vector) -> Vector:
+                return compiled(y, shoulder(t), 0.0 if locked else wrist_torque(t), locked)
+
+            return compiled_rhs
 
         def rhs(t: float, y: Vector) -> Vector:
             q, qd = y[:n], y[n : 2 * n]
@@ -166,7 +175,7 @@ class _Run:
         q0, qd0 = model.initial_state()
         self.q0_arm = float(q0[ARM])
         y0 = np.concatenate([q0, qd0, np.zeros(3)])
-        self.breakpoints = sorted(set(self.shoulder.breakpoints))
+        self.breakpoints = sorted(set(self.shoulder.breakpoints) | set(getattr(self.wrist, "breakpoints", ())))
         t, y = 0.0, y0.copy()
 
         qdd0, _ = model.accelerations(q0, qd0, self.shoulder(0.0), 0.0, True)
@@ -249,6 +258,8 @@ class _Run:
             return _TorqueWindow(wrist.torque, math.radians(wrist.onset_deg), termination)
         if isinstance(wrist, PassiveActiveWrist):
             return _TorqueWindow(wrist.torque, math.radians(wrist.activation_deg), None)
+        if isinstance(wrist, ProfileWrist):  # a (measured) torque of time from t = 0, acting once free
+            return _TorqueWindow(wrist.torque, None, None, on_since=0.0)
         return None
 
     def impact_event(self, locked: bool, wrist_torque: Callable[[float], float]) -> Event:
@@ -275,6 +286,9 @@ class _Run:
         while True:
             wrist_torque = _zero if window is None else window.frozen()
             events = [self.impact_event(False, wrist_torque)]
+            stopper = getattr(self.model, "stopper_angle", None)  # a one-sided wrist stop (rad) or None
+            if stopper is not None:
+                events.append(Event("stopper", lambda t_, y_, s=stopper: y_[WRIST] - s, -1))
             if window is not None and not window.finished:
                 if window.on_since is None and window.onset is not None:
                     events.append(self.arm_angle_event("wrist_torque_on", window.onset))
@@ -286,6 +300,11 @@ class _Run:
                 self.record("impact", t, y)
                 return SwingResult.build(
                     self.model, self.wrist, self.shoulder, self.criterion, self.segments, self.events, y0, t, y
+                )
+            if segment.event == "stopper":
+                raise SwingError(
+                    f"the wrist comes back onto its stopper at t = {t:.4f} s, arm angle "
+                    f"{math.degrees(y[ARM]):.2f} deg, before impact; re-engaging the stopper is not modelled"
                 )
             if segment.event == "wrist_torque_on" and window is not None:
                 self.switch_on(window, t, y)

@@ -1083,3 +1083,11 @@ def state_derivative(y, p, tau_shoulder, tau_wrist, locked, dy):
     dy[2 * n + 1] = tau2 * dQ[1]
     dy[2 * n + 2] = dissipation_power(dQ, p)
     return tau2
+
+
+@numba.njit(cache=True)
+def state_derivative_new(y, p, tau_shoulder, tau_wrist, locked):
+    """As state_derivative, returning a new array (one call per right-hand side)."""
+    dy = np.empty_like(y)
+    state_derivative(y, p, float(tau_shoulder), float(tau_wrist), bool(locked), dy)
+    return dy

@@ -1,0 +1,59 @@
+"""Measured torques (Chapter 3's experiment workflow): a CSV of time, shoulder and wrist torque.
+
+The shoulder torque is a piecewise-linear profile of time.  The wrist torque
+becomes a :class:`ProfileWrist`: the wrist is held (the lock, or the stopper)
+until the natural release, as in every other action, and from then on the
+measured wrist torque of time acts on the free wrist until impact.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal
+
+from golfswing.actuation.profiles import TorqueProfile, read_torque_csv
+
+MEASURED_COLUMNS = ("time_s", "shoulder_torque_Nm", "wrist_torque_Nm")
+
+
+@dataclass(frozen=True)
+class _TimeProfileTorque:
+    """Adapter: a wrist torque of absolute time in the phase machine's WristTorque role."""
+
+    profile: TorqueProfile
+
+    def value(self, time_s: float) -> float:
+        return float(self.profile(time_s))
+
+    @property
+    def rise_time_s(self) -> None:
+        return None  # the profile's own breakpoints are restart points of the swing
+
+    def describe(self) -> dict[str, object]:
+        return {"wrist_torque_profile": self.profile.describe()}
+
+
+@dataclass(frozen=True)
+class ProfileWrist:
+    """Wrist torque G2 = ``profile(t)`` (t from the start of the downswing) once the wrist is free."""
+
+    profile: TorqueProfile
+    name: Literal["profile"] = "profile"
+
+    @property
+    def torque(self) -> _TimeProfileTorque:
+        return _TimeProfileTorque(self.profile)
+
+    @property
+    def breakpoints(self) -> tuple[float, ...]:
+        return tuple(self.profile.breakpoints)
+
+    def describe(self) -> dict[str, object]:
+        return {"action": self.name, **self.torque.describe()}
+
+
+def read_measured_torques(path: str | Path) -> tuple[TorqueProfile, ProfileWrist]:
+    """Shoulder profile and wrist action from a CSV with columns time_s, shoulder_torque_Nm, wrist_torque_Nm."""
+    shoulder, wrist = read_torque_csv(path, MEASURED_COLUMNS)
+    return shoulder, ProfileWrist(wrist)

@@ -1,0 +1,196 @@
+"""The flexible-shaft model by invariants: energy, the rigid limit, Newton at the wrist, convergence."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from golfswing import ActiveWrist, WristTorque, load_preset, simulate
+from golfswing.models import FlexibleSwingModel, RigidDoublePendulum
+from golfswing.params import FlexibleParams
+from golfswing.params.rigid import RigidArm, RigidClub, RigidParams, SwingSetup
+from golfswing.simulation import Tolerances, simulate_free
+
+CH3_SLOPE = 93.7  # N m/s, as reproduction.ch3
+
+
+@pytest.fixture(scope="module")
+def driver() -> FlexibleParams:
+    params = load_preset("driver")
+    assert isinstance(params, FlexibleParams)
+    return params
+
+
+@pytest.fixture(scope="module")
+def robot() -> FlexibleParams:
+    params = load_preset("robot-club")
+    assert isinstance(params, FlexibleParams)
+    return params
+
+
+def _random_states(model: FlexibleSwingModel, count: int, seed: int = 7, amplitude: float = 0.02):
+    rng = np.random.default_rng(seed)
+    for _ in range(count):
+        # higher modes get the smaller amplitudes they have in swings (same strain energy per mode)
+        modal = amplitude * model.modes.omega[0] / model.modes.omega
+        q = np.concatenate([rng.uniform(-np.pi, np.pi, 2), rng.uniform(-1, 1, model.n_modes) * modal])
+        qd = np.concatenate([rng.uniform(-30, 30, 2), rng.uniform(-1, 1, model.n_modes)])
+        yield q, qd
+
+
+@pytest.mark.parametrize("n_modes", [1, 2, 3])
+def test_mass_matrix_is_the_kinetic_energy_hessian(driver, n_modes):
+    model = FlexibleSwingModel(driver, n_modes=n_modes)
+    for q, qd in _random_states(model, 20):
+        mass = model.mass_matrix(q)
+        assert np.allclose(mass, mass.T)
+        assert np.linalg.eigvalsh(mass).min() > 0
+        assert 0.5 * qd @ mass @ qd == pytest.approx(sum(model.kinetic_energies(q, qd).values()), rel=1e-12)
+
+
+@pytest.mark.parametrize("n_modes", [1, 2, 3])
+def test_energy_is_conserved_without_damping_torque_or_gravity(robot, n_modes):
+    params = robot.with_changes(
+        shaft={"modal_damping_N_s_m": (), "n_modes": n_modes},
+        wrist={"viscosity_N_m_s_rad": 0.0},
+        setup={
+            "arm_rate_rad_s": 12.0,
+            "wrist_rate_rad_s": 15.0,
+            "mode_amplitudes_m": (0.01,) + (0.0,) * (n_modes - 1),
+            "mode_rates_m_s": (0.0,) * (n_modes - 1) + (0.3,),
+        },
+    )
+    model = FlexibleSwingModel(params)
+    segment = simulate_free(model, 0.6, shoulder=0.0, tolerances=Tolerances(rtol=1e-12, atol=1e-12))
+    n = model.n_dof
+
+    def energy(y):
+        q, qd = y[:n], y[n : 2 * n]
+        return sum(model.kinetic_energies(q, qd).values()) + model.elastic_energy(q) + model.gravity_energy(q)
+
+    e0 = energy(segment.y0)
+    drift = max(abs(energy(segment(t)) - e0) for t in np.linspace(0.0, segment.t1, 61))
+    assert drift / e0 < 1e-7
+    # the shaft exchanged a real amount of energy with the rigid bodies meanwhile
+    strains = [model.elastic_energy(segment(t)[:n]) for t in np.linspace(0.0, segment.t1, 61)]
+    assert max(strains) - min(strains) > 1e-3 * e0
+
+
+def test_energy_balance_of_a_driven_damped_swing(driver):
+    swing = simulate(driver, wrist=ActiveWrist(WristTorque(8.0, CH3_SLOPE), onset_deg=210.0))
+    e = swing.energy
+    assert e.dissipated_J > 0
+    assert abs(e.balance_residual_J) < 1e-8 * e.total_work_J
+    shaft = swing.to_dict()["shaft"]
+    assert shaft["strain_energy_J"] == pytest.approx(e.strain_energy_J)
+    assert shaft["tip_deflection_m"] == pytest.approx(
+        float(swing.model.integrals.t @ swing.impact_state[2 : swing.model.n_dof])
+    )
+
+
+def _rigid_equivalent(params: FlexibleParams) -> RigidParams:
+    """The rigid double pendulum with the flexible club's mass distribution (straight shaft)."""
+    arm, grip, shaft, head, setup = params.arm, params.grip, params.shaft, params.head, params.setup
+    a2, a3, rho = grip.length_m, shaft.length_m, shaft.mass_per_length_kg_m
+    lr = a2 + a3 + head.radius_m
+    mass = grip.mass_kg + rho * a3 + head.mass_kg
+    first = grip.mass_kg * a2 / 2 + rho * (a2 * a3 + a3**2 / 2) + head.mass_kg * lr
+    second = (
+        grip.inertia_about_com_kg_m2
+        + grip.mass_kg * (a2 / 2) ** 2
+        + rho * ((a2 + a3) ** 3 - a2**3) / 3
+        + head.inertia_kg_m2
+        + head.mass_kg * lr**2
+    )
+    com = first / mass
+    return RigidParams(
+        arm=RigidArm(arm.mass_kg, arm.length_m, arm.com_from_shoulder_m, arm.inertia_about_shoulder_kg_m2),
+        club=RigidClub(mass, lr, com, second - mass * com**2, head.mass_kg),
+        setup=SwingSetup(
+            setup.plane_inclination_deg,
+            setup.gravity_m_s2,
+            setup.arm_angle_deg,
+            setup.wrist_angle_deg,
+            setup.arm_rate_rad_s,
+            setup.wrist_rate_rad_s,
+            setup.shoulder_torque,
+        ),
+    )
+
+
+def test_stiff_shaft_converges_to_the_rigid_model(driver):
+    wrist = ActiveWrist(WristTorque(8.0, CH3_SLOPE), onset_deg=210.0)
+    rigid = simulate(_rigid_equivalent(driver), wrist=wrist).head_speed
+    gaps = []
+    for ei in (33.78e1, 33.78e3, 33.78e5):
+        stiff = driver.with_changes(shaft={"flexural_rigidity_N_m2": ei, "n_modes": 1, "modal_damping_N_s_m": (0.5,)})
+        gaps.append(abs(simulate(stiff, wrist=wrist).head_speed - rigid))
+    assert gaps[0] > gaps[1] > gaps[2]
+    assert gaps[2] < 1e-4  # m/s, of about 40 m/s
+    assert isinstance(RigidDoublePendulum(_rigid_equivalent(driver)), RigidDoublePendulum)
+
+
+def test_halving_the_tolerance_moves_head_speed_less_than_1e_4(driver):
+    wrist = ActiveWrist(WristTorque(8.0, CH3_SLOPE), onset_deg=210.0)
+    base = simulate(driver, wrist=wrist)
+    half = simulate(driver, wrist=wrist, tolerances=Tolerances().tightened(2.0))
+    assert abs(half.head_speed - base.head_speed) < 1e-4
+    assert abs(half.ball_position - base.ball_position) < 1e-5
+
+
+def test_chapter3_order_positive_neutral_negative(driver):
+    speeds = {
+        name: simulate(driver, wrist=ActiveWrist(WristTorque(peak, CH3_SLOPE), onset_deg=210.0)).head_speed
+        for name, peak in (("negative", -8.0), ("neutral", 0.0), ("positive", 8.0))
+    }
+    assert speeds["positive"] > speeds["neutral"] > speeds["negative"]
+
+
+def test_flexural_rigidity_20_to_70_moves_head_speed_well_under_1_m_s(driver):
+    wrist = ActiveWrist(WristTorque(8.0, CH3_SLOPE), onset_deg=210.0)
+    speeds = [
+        simulate(driver.with_changes(shaft={"flexural_rigidity_N_m2": ei}), wrist=wrist).head_speed
+        for ei in (20.0, 33.78, 50.0, 70.0)
+    ]
+    assert max(speeds) - min(speeds) < 1.0  # the dissertation: at most 0.54 m/s for its subjects
+    assert max(speeds) - min(speeds) > 1e-3  # flexibility does something
+
+
+def test_wrist_force_obeys_newton_for_the_arm(robot):
+    """J1 alpha'' = tau1 - tau_wrist - (r_wrist x F) - m1 g0 l1 cos(alpha), F = force of the arm on the club."""
+    params = robot.with_changes(setup={"gravity_m_s2": 9.81, "plane_inclination_deg": 40.0})
+    model = FlexibleSwingModel(params)
+    a1, j1 = params.arm.length_m, params.arm.inertia_about_shoulder_kg_m2
+    g0l1m1 = params.setup.in_plane_gravity * params.arm.mass_kg * params.arm.com_from_shoulder_m
+    c = params.wrist.viscosity_N_m_s_rad
+    for amplitude, tolerance in ((0.0, 1e-10), (1e-3, 1e-5)):
+        for q, qd in _random_states(model, 10, amplitude=amplitude):
+            qdd, tau2 = model.accelerations(q, qd, 3.0, -1.5, False)
+            fx, fy = model.wrist_force(q, qd, qdd)
+            rx, ry = a1 * math.cos(q[0]), a1 * math.sin(q[0])
+            wrist_on_club = tau2 - c * qd[1]
+            lhs = j1 * qdd[0]
+            rhs = 3.0 - wrist_on_club - (rx * fy - ry * fx) - g0l1m1 * math.cos(q[0])
+            assert lhs == pytest.approx(rhs, abs=tolerance * (abs(lhs) + 10.0))
+
+
+def test_robot_swing_reaches_the_stance_centre_with_the_stopper_holding(robot):
+    swing = simulate(robot, criterion="stance-center")
+    assert swing.ball_position == pytest.approx(0.0, abs=1e-9)
+    assert swing.release is not None and swing.release.time_s > 0.1  # the stopper held first
+    frame = swing.to_pandas()
+    assert frame["wrist"].min() >= math.radians(-90.0) - 1e-12
+    assert swing.head_speed > 5.0
+
+
+def test_more_modes_change_little(driver):
+    wrist = ActiveWrist(WristTorque(8.0, CH3_SLOPE), onset_deg=210.0)
+    speeds = [
+        simulate(driver.with_changes(shaft={"n_modes": m, "modal_damping_N_s_m": (0.519, 0.479)[:m]}), wrist=wrist)
+        for m in (1, 2, 3)
+    ]
+    v = [s.head_speed for s in speeds]
+    assert abs(v[2] - v[1]) < abs(v[1] - v[0]) + 1e-3
+    assert abs(v[2] - v[1]) < 0.05
