@@ -109,15 +109,15 @@ class SwingResult:
         qdd, _ = model.accelerations(q, qd, shoulder(t_impact), last.wrist_torque(t_impact), last.locked)
         x, y = model.head_position(q)
         impact = Impact(
-            time_s=t_impact,
-            head_speed_m_s=model.head_velocity(q, qd)[0],
-            ball_position_m=x,
-            head_height_m=y,
+            time_s=float(t_impact),
+            head_speed_m_s=float(model.head_velocity(q, qd)[0]),
+            ball_position_m=float(x),
+            head_height_m=float(y),
             arm_angle_deg=math.degrees(q[ARM]),
             wrist_angle_deg=math.degrees(q[WRIST]),
             arm_rate_rad_s=float(qd[ARM]),
             wrist_rate_rad_s=float(qd[WRIST]),
-            criterion_residual=criterion.residual(model, q, qd, qdd),
+            criterion_residual=float(criterion.residual(model, q, qd, qdd)),
         )
         q0, qd0 = y0[:n], y0[n : 2 * n]
         kinetic = model.kinetic_energies(q, qd)
@@ -126,12 +126,12 @@ class SwingResult:
             shoulder_work_J=float(y_impact[2 * n]),
             wrist_work_J=float(y_impact[2 * n + 1]),
             gravity_work_J=model.gravity_energy(q0) - model.gravity_energy(q),
-            arm_kinetic_J=kinetic["arm"],
-            club_kinetic_J=sum(v for k, v in kinetic.items() if k != "arm"),
+            arm_kinetic_J=float(kinetic["arm"]),
+            club_kinetic_J=float(sum(v for k, v in kinetic.items() if k != "arm")),
             head_kinetic_horizontal_J=0.5 * model.head_mass * impact.head_speed_m_s**2,
-            initial_kinetic_J=sum(model.kinetic_energies(q0, qd0).values()),
-            strain_energy_J=strain,
-            strain_energy_change_J=strain - strain0,
+            initial_kinetic_J=float(sum(model.kinetic_energies(q0, qd0).values())),
+            strain_energy_J=float(strain),
+            strain_energy_change_J=float(strain - strain0),
             dissipated_J=float(y_impact[2 * n + 2]),
         )
         return cls(model, wrist, shoulder, criterion, tuple(phases), tuple(events), y0, impact, y_impact, energy)
