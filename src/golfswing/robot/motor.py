@@ -4,10 +4,13 @@ The controller commands a velocity (a voltage on the D/A converter); the
 driver closes a PI loop on the motor's own velocity and the motor delivers
 the torque, up to its limit:
 
-    e = omega_ref - alpha',   tau = clip(Kp e + Ki z, -tau_max, tau_max),   z' = e
+    e = omega_ref - alpha',   tau = clip(Kp e + Ki z, -tau_max, tau_max),
+    z' = e + (tau - (Kp e + Ki z)) / (Ki T_t)
 
-with conditional integration as anti-windup (z stops growing while the
-torque is saturated in the direction e pushes).  The current loop is taken as
+with back-calculation anti-windup (time constant T_t): while the torque is
+saturated the integral bleeds off the excess instead of winding up.  Unlike
+conditional integration this keeps the right-hand side continuous, so the
+fixed-step integration keeps its order.  The current loop is taken as
 ideal (much faster than the velocity loop) and the rotor's inertia is part
 of the arm's J1r (Table 5-1).  The gains and the limit are not in the
 dissertation: the defaults give a velocity loop of about 30 Hz on J1r =
@@ -30,9 +33,10 @@ class VelocityDriver:
     proportional_gain_Nm_s_rad: float = 30.0
     integral_gain_Nm_rad: float = 3000.0
     torque_limit_Nm: float = 60.0
+    anti_windup_time_s: float = 0.002
 
     def __post_init__(self) -> None:
-        for name in ("proportional_gain_Nm_s_rad", "torque_limit_Nm"):
+        for name in ("proportional_gain_Nm_s_rad", "torque_limit_Nm", "anti_windup_time_s"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise ParameterError(f"motor driver {name}: must be positive, got {value!r}")
@@ -51,11 +55,11 @@ class VelocityDriver:
         limit = min(limit_Nm, self.torque_limit_Nm)
         error = reference_rad_s - rate_rad_s
         demand = self.proportional_gain_Nm_s_rad * error + self.integral_gain_Nm_rad * integral_rad
-        if demand > limit:
-            return limit, (0.0 if error > 0 else error)
-        if demand < -limit:
-            return -limit, (0.0 if error < 0 else error)
-        return demand, error
+        torque = min(limit, max(-limit, demand))
+        if torque == demand or self.integral_gain_Nm_rad == 0.0:
+            return torque, error
+        # back-calculation: the integral bleeds off what the motor cannot deliver
+        return torque, error + (torque - demand) / (self.integral_gain_Nm_rad * self.anti_windup_time_s)
 
     def loop_natural_frequency(self, inertia_kg_m2: float) -> tuple[float, float]:
         """(natural frequency rad/s, damping ratio) of the linear loop on a bare inertia."""
