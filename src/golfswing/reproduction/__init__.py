@@ -13,6 +13,7 @@ from golfswing.reproduction.report import ChapterReport, Comparison, Figure
 
 CHAPTERS: dict[str, str] = {}
 CHAPTERS["ch2"] = "golfswing.reproduction.ch2"
+CHAPTERS["ch3"] = "golfswing.reproduction.ch3"
 CHAPTERS["ch4"] = "golfswing.reproduction.ch4"
 
 
