@@ -8,6 +8,7 @@ from typing import Any
 
 import click
 
+from golfswing.actuation.measured import read_measured_torques
 from golfswing.analysis.criteria import CRITERIA
 from golfswing.api import simulate as simulate_api
 from golfswing.cli.normalized import normalized_options, normalized_swing_from_options, wants_normalized
@@ -55,6 +56,13 @@ def swing_options(function: Callable[..., Any]) -> Callable[..., Any]:
             ),
             wrist_options,
             shoulder_options,
+            click.option(
+                "--torques-csv",
+                type=click.Path(path_type=Path),
+                metavar="FILE",
+                help="Measured torques: CSV with time_s, shoulder_torque_Nm, wrist_torque_Nm "
+                "(the wrist torque acts once the wrist is released).",
+            ),
             normalized_options,
             click.option(
                 "--criterion",
@@ -80,13 +88,19 @@ def swing_from_options(options: dict[str, Any]) -> SwingResult:
     """The swing that :func:`swing_options`' values describe."""
     if wants_normalized(options):
         return normalized_swing_from_options(options)
-    params = load_params_option(options["preset"], options["params_file"], default="lampsa-driver")
+    default_preset = {"flexible": "driver"}.get(options["model"], "lampsa-driver")
+    params = load_params_option(options["preset"], options["params_file"], default=default_preset)
     if options["model"] is not None and options["model"] != params.model:
         raise click.UsageError(f"--model {options['model']}: the parameters are for the {params.model!r} model")
+    wrist, shoulder = wrist_from_options(options), shoulder_from_options(options)
+    if options.get("torques_csv") is not None:
+        if shoulder is not None or options["wrist"].upper() != "NW":
+            raise click.UsageError("--torques-csv: gives both torques; drop --wrist and --shoulder-torque*")
+        shoulder, wrist = read_measured_torques(options["torques_csv"])
     return simulate_api(
         params,
-        wrist=wrist_from_options(options),
-        shoulder=shoulder_from_options(options),
+        wrist=wrist,
+        shoulder=shoulder,
         criterion=options["criterion"],
         tolerances=Tolerances(rtol=options["rtol"], atol=options["rtol"]),
     )

@@ -1,0 +1,107 @@
+"""The flexible model from the shell and from files: JSON keys, measured torques, bad input."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from golfswing import load_preset, simulate
+from golfswing.actuation.measured import ProfileWrist, read_measured_torques
+from golfswing.actuation.profiles import PiecewiseLinear
+from golfswing.errors import ParameterError
+from golfswing.params import load_params
+from golfswing.reproduction import run_chapter
+
+
+def test_modes_json(cli, tmp_path):
+    plot = tmp_path / "modes.png"
+    done = cli("modes", "--preset", "robot-club", "--json", "--plot", str(plot))
+    assert done.code == 0, done.stderr
+    modes = json.loads(done.stdout)["modes"]
+    assert len(modes) == 2
+    assert {"frequency_hz", "omega_rad_s", "eps_per_m", "tip_value"} <= set(modes[0])
+    assert modes[0]["frequency_hz"] < modes[1]["frequency_hz"]
+    assert plot.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_simulate_flexible_json_has_the_rigid_blocks_and_a_shaft_block(cli):
+    done = cli("simulate", "--model", "flexible", "--preset", "robot-club", "--criterion", "stance-center", "--json")
+    assert done.code == 0, done.stderr
+    data = json.loads(done.stdout)
+    assert {"impact", "energy", "release", "natural_release", "shaft"} <= set(data)
+    assert {"tip_deflection_m", "strain_energy_J", "strain_energy_change_J", "modes_hz"} <= set(data["shaft"])
+    assert data["impact"]["ball_position_m"] == pytest.approx(0.0, abs=1e-9)
+    assert abs(data["energy"]["balance_residual_J"]) < 1e-8
+
+
+def _write_measured(path, wrist_values):
+    rows = ["time_s,shoulder_torque_Nm,wrist_torque_Nm"]
+    rows += [f"{t:.3f},75,{w}" for t, w in zip((0.0, 0.25, 0.30, 0.60), wrist_values)]
+    path.write_text("\n".join(rows) + "\n")
+
+
+def test_measured_torques_zero_wrist_equals_natural_release(tmp_path):
+    table = tmp_path / "measured.csv"
+    _write_measured(table, (0, 0, 0, 0))
+    shoulder, wrist = read_measured_torques(table)
+    assert isinstance(shoulder, PiecewiseLinear) and isinstance(wrist, ProfileWrist)
+    driver = load_preset("driver")
+    assert simulate(driver, shoulder=shoulder, wrist=wrist).head_speed == pytest.approx(
+        simulate(driver).head_speed, abs=1e-8
+    )
+
+
+def test_measured_negative_wrist_torque_slows_the_head(cli, tmp_path):
+    table = tmp_path / "measured.csv"
+    _write_measured(table, (0, 0, -4, -8))
+    done = cli("simulate", "--model", "flexible", "--torques-csv", str(table), "--json")
+    assert done.code == 0, done.stderr
+    assert json.loads(done.stdout)["wrist_action"]["action"] == "profile"
+    assert json.loads(done.stdout)["energy"]["wrist_work_J"] != 0.0
+    assert json.loads(done.stdout)["impact"]["head_speed_m_s"] < simulate(load_preset("driver")).head_speed
+
+
+BAD = [
+    ("n_modes = 2", "n_modes = 0", "n_modes"),
+    ("n_modes = 2", "n_modes = 1.5", "n_modes"),
+    ("modal_damping_N_s_m = [0.519, 0.479]", "modal_damping_N_s_m = [0.5, 0.5, 0.5]", "modal_damping_N_s_m"),
+    ("modal_damping_N_s_m = [0.519, 0.479]", "modal_damping_N_s_m = [0.5, -1.0]", "modal_damping_N_s_m[1]"),
+    ("flexural_rigidity_N_m2 = 33.78", "flexural_rigidity_N_m2 = -33.78", "flexural_rigidity_N_m2"),
+    ("mode_amplitudes_m = []", "mode_amplitudes_m = [0.01]", "mode_amplitudes_m"),
+    ("stopper = false", "stopper = 1", "stopper"),
+    ("radius_m = 0.025", "radius_m = 0.025\ncolour = 3", "colour"),
+]
+
+
+@pytest.mark.parametrize(("old", "new", "culprit"), BAD)
+def test_bad_parameter_files_name_the_key_and_file(tmp_path, old, new, culprit):
+    from golfswing.params.presets import preset_path
+
+    text = preset_path("driver").read_text()
+    assert old in text
+    path = tmp_path / "bad.toml"
+    path.write_text(text.replace(old, new))
+    with pytest.raises(ParameterError) as info:
+        load_params(path)
+    message = str(info.value)
+    assert culprit in message and str(path) in message and "\n" not in message
+
+
+def test_bad_parameter_file_on_the_command_line_exits_2(cli, tmp_path):
+    from golfswing.params.presets import preset_path
+
+    path = tmp_path / "bad.toml"
+    path.write_text(preset_path("driver").read_text().replace("n_modes = 2", "n_modes = 0"))
+    done = cli("simulate", "--params", str(path), "--json")
+    assert done.code == 2
+    assert "n_modes" in done.stderr and len(done.stderr.strip().splitlines()) == 1 and done.stdout == ""
+
+
+def test_reproduce_ch3_writes_its_report(tmp_path):
+    report = run_chapter("ch3", tmp_path)
+    assert (tmp_path / "report.md").is_file() and (tmp_path / "ch3_swings.csv").is_file()
+    for figure in report.figures:
+        assert (tmp_path / figure.filename).stat().st_size > 1000
+    findings = [c for c in report.comparisons if c.agrees is not None]
+    assert len(findings) >= 5 and all(c.agrees for c in findings)
