@@ -323,7 +323,7 @@ class RobotPlant:
         self.events.append((event, self.t))
         if event == "release":
             self.locked = False
-            self.release_time = self.t if self.release_time is None else self.release_time
+            self.release_time = self.t  # the latest: noise at rest can lift the club off briefly at the start
         elif event == "stopper_contact":
             self._plastic_stop()
         elif event == "impact":

@@ -1,0 +1,124 @@
+"""Robot against virtual golfers (section 5.5): the golfers differ; the robot follows at 1 and 4 ms, not at 10 ms."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from golfswing.robot.experiments import emulate
+from golfswing.robot.golfers import GOLFERS, VirtualGolfer, golfer_params, simulate_golfer
+
+# section 5.5: H3's peak rates above H1's and H2's (rad/s)
+DISSERTATION_ARM = {"H1": 2.86, "H2": 1.16}
+DISSERTATION_CLUB = {"H1": 5.16, "H2": 2.30}
+
+
+@pytest.fixture(scope="module")
+def swings():
+    return {name: simulate_golfer(golfer) for name, golfer in GOLFERS.items()}
+
+
+@pytest.fixture(scope="module")
+def runs(swings):
+    h3, h1 = swings["H3"], swings["H1"]
+    return {
+        ("H3", 1): emulate("H3", 1.0, golfer_swing=h3),
+        ("H3", 4): emulate("H3", 4.0, golfer_swing=h3),
+        ("H3", 10): emulate("H3", 10.0, golfer_swing=h3),
+        ("H1", 10): emulate("H1", 10.0, golfer_swing=h1),
+        ("H3", "ideal"): emulate("H3", 1.0, ideal_sensors=True, golfer_swing=h3),
+    }
+
+
+def arm_rate_error(run) -> float:
+    return run.tracking["alpha_rate_rad_s"]["max_over_golfer_peak"]
+
+
+def test_golfers_have_the_arm_inertias_of_uniform_rods():
+    for golfer in GOLFERS.values():
+        params = golfer_params(golfer)
+        assert params.arm.inertia_about_shoulder_kg_m2 == pytest.approx(golfer.arm_mass_kg * 0.3**2 / 3)
+        assert params.shaft == golfer_params(GOLFERS["H1"]).shaft  # the same club for everyone
+    assert golfer_params(VirtualGolfer("x", 4.0, 0.1)).arm.inertia_about_shoulder_kg_m2 == 0.1
+
+
+def test_the_three_golfers_swing_differently_as_the_dissertation_says(swings):
+    arm = {k: float(np.max(s.history["arm_rate"])) for k, s in swings.items()}
+    club = {k: float(np.max(s.history["wrist_rate"])) for k, s in swings.items()}
+    assert arm["H1"] < arm["H2"] < arm["H3"]
+    assert club["H1"] < club["H2"] < club["H3"]
+    for other in ("H1", "H2"):
+        # same order of magnitude as the dissertation's differences (ours: see docs/robot.md)
+        assert 0.5 < (arm["H3"] - arm[other]) / DISSERTATION_ARM[other] < 2.0
+        assert 0.5 < (club["H3"] - club[other]) / DISSERTATION_CLUB[other] < 2.0
+    for s in swings.values():
+        assert s.ball_position == pytest.approx(0.0, abs=1e-9)  # impact at the stance centre
+        assert s.impact.wrist_angle_deg > -90.0
+
+
+def test_robot_follows_at_1_and_4_ms_and_not_at_10_ms(runs):
+    one, four, ten = arm_rate_error(runs["H3", 1]), arm_rate_error(runs["H3", 4]), arm_rate_error(runs["H3", 10])
+    assert one < 0.03
+    assert four < 0.05
+    assert one < four < ten
+    assert ten > 0.10 and ten > 3 * four
+    for key in (("H3", 1), ("H3", 4)):
+        assert runs[key].robot.stop_reason.startswith("impact")
+
+
+def test_at_10_ms_the_error_grows_with_swing_speed(runs):
+    slow, fast = runs["H1", 10], runs["H3", 10]
+    assert fast.golfer_peaks["arm_rate_rad_s"] > slow.golfer_peaks["arm_rate_rad_s"]
+    assert fast.tracking["alpha_rate_rad_s"]["max"] > 1.5 * slow.tracking["alpha_rate_rad_s"]["max"]
+
+
+def test_ideal_sensors_shrink_the_error_further(runs):
+    ideal, modelled = runs["H3", "ideal"].tracking, runs["H3", 1].tracking
+    # the rates; the angles' error is mostly the period's systematic delay, which noise does not change
+    assert ideal["alpha_rate_rad_s"]["rms"] < modelled["alpha_rate_rad_s"]["rms"]
+    assert ideal["alpha_rate_rad_s"]["max"] < 0.9 * modelled["alpha_rate_rad_s"]["max"]
+    assert ideal["beta_rate_rad_s"]["max"] < 0.9 * modelled["beta_rate_rad_s"]["max"]
+
+
+def test_noise_is_reproducible_by_seed(swings, runs):
+    again = emulate("H3", 1.0, golfer_swing=swings["H3"])
+    other = emulate("H3", 1.0, seed=11, golfer_swing=swings["H3"])
+    assert again.tracking == runs["H3", 1].tracking
+    assert other.tracking != again.tracking
+
+
+def test_results_as_tables_and_figure(runs, tmp_path):
+    run = runs["H3", 4]
+    frame = run.to_pandas()
+    assert {"golfer_alpha_rate", "robot_alpha_rate", "reference_rate", "robot_beta_deg"} <= set(frame.columns)
+    assert frame.index.is_monotonic_increasing
+    # the reference is held over each 4 ms period
+    held = frame["reference_rate"].loc[: run.comparison_end_s].to_numpy()
+    assert len(np.unique(held)) <= int(run.comparison_end_s / 4e-3) + 2
+    table = run.tracking_frame()
+    assert list(table["signal"]) == ["alpha_rad", "alpha_rate_rad_s", "beta_rad", "beta_rate_rad_s"]
+    path = tmp_path / "h3.png"
+    run.plot(str(path))
+    assert path.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_cli_robot_json(cli, tmp_path):
+    done = cli("robot", "--golfer-arm-mass", "3", "--period-ms", "4", "--json", "--plot", str(tmp_path / "r.png"))
+    assert done.code == 0, done.stderr
+    data = json.loads(done.stdout)
+    for signal in ("alpha_rad", "alpha_rate_rad_s", "beta_rad", "beta_rate_rad_s"):
+        assert set(data["tracking"][signal]) >= {"rms", "max"}
+        assert data["tracking"][signal]["rms"] <= data["tracking"][signal]["max"]
+    assert set(data["golfer_peaks"]) >= {"arm_rate_rad_s", "club_rate_rad_s"}
+    assert data["golfer"]["name"] == "H2" and data["robot"]["period_ms"] == 4.0
+    assert (tmp_path / "r.png").exists()
+
+
+def test_cli_robot_bad_input_is_one_line(cli, tmp_path):
+    for args in (("--period-ms", "2.55"), ("--golfer-arm-mass", "-2"), ("--golfer", "H1", "--golfer-arm-mass", "3")):
+        done = cli("robot", *args, "--plot", str(tmp_path / "x.png"))
+        assert done.code == 2
+        assert done.stderr.count("\n") == 1 and "Traceback" not in done.stderr
+        assert not (tmp_path / "x.png").exists()

@@ -1,0 +1,92 @@
+"""The robot plant: the arm-club interaction from the multibody dynamics, stopper, brake, drag, step convergence."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from golfswing.models.base import ARM, WRIST
+from golfswing.models.flexible import FlexibleSwingModel
+from golfswing.robot.experiments import emulate
+from golfswing.robot.golfers import robot_params
+from golfswing.robot.interface import Command
+from golfswing.robot.motor import VelocityDriver
+from golfswing.robot.plant import HeadDrag, RobotHardware, RobotPlant
+
+
+@pytest.fixture(scope="module")
+def h2_run():
+    return emulate("H2", period_ms=1.0, follow_through_s=0.15)
+
+
+def plant(step: float = 1e-4, drag: HeadDrag | None = None) -> RobotPlant:
+    return RobotPlant(FlexibleSwingModel(robot_params()), RobotHardware(step_s=step, head_drag=drag))
+
+
+def test_wrist_couple_from_the_momentum_balance_is_the_stopper_plus_the_viscosity(h2_run):
+    # F comes from the club's momentum (model.wrist_force), N then from the arm's Newton-Euler equation;
+    # they must add up to what acts at the joint: c beta' minus the stopper's torque on the club.
+    c = robot_params().wrist.viscosity_N_m_s_rad
+    checked = 0
+    for s in h2_run.robot.samples:
+        if np.isnan(s.reaction_torque_Nm) or s.time_s > h2_run.robot.impact_time_s:
+            continue
+        expected = c * s.qd[WRIST] - (s.holding_torque_Nm if s.wrist_locked else 0.0)
+        scale = max(1.0, abs(s.reaction_force_N) * 0.3)
+        assert s.reaction_torque_Nm == pytest.approx(expected, abs=1e-9 * scale)
+        checked += 1
+    assert checked > 500
+    locked = [s for s in h2_run.robot.samples if s.wrist_locked and s.time_s > 0.05]
+    assert locked and all(s.holding_torque_Nm >= -1e-9 for s in locked)
+
+
+def test_the_stopper_holds_beta_at_minus_90_deg(h2_run):
+    beta = np.array([s.q[WRIST] for s in h2_run.robot.samples])
+    assert beta.min() >= -0.5 * np.pi - 1e-12
+    assert h2_run.robot.release_time_s is not None
+    assert 0.15 < h2_run.robot.release_time_s < 0.3
+
+
+def test_the_brake_stops_the_arm_after_impact(h2_run):
+    names = [name for name, _ in h2_run.robot.events]
+    assert names.index("impact") < names.index("brake") < names.index("arm_stopped")
+    impact = dict(h2_run.robot.events)["impact"]
+    assert dict(h2_run.robot.events)["brake"] - impact <= 1e-3 + 1e-9  # within one control period
+    last = h2_run.robot.samples[-1]
+    assert last.qd[ARM] == 0.0 and last.brake_torque_Nm == 0.0
+
+
+def test_fixed_step_integration_converges():
+    finals = []
+    for step in (2e-4, 1e-4, 5e-5):
+        p = plant(step)
+        p.apply(Command(12.0, 60.0))  # saturates the motor at first, then releases the wrist at ~0.09 s
+        p.advance(0.3)
+        finals.append(p.y.copy())
+    coarse, medium = np.abs(finals[0] - finals[1]).max(), np.abs(finals[1] - finals[2]).max()
+    assert medium < 1e-6
+    assert coarse / medium > 8.0  # better than second order (RK4 with located events)
+
+
+def test_pi_loop_settles_on_the_commanded_velocity():
+    p = RobotPlant(
+        FlexibleSwingModel(robot_params().with_changes(wrist={"stopper": True})),
+        RobotHardware(driver=VelocityDriver(30.0, 3000.0, 60.0)),
+    )
+    p.apply(Command(2.0, 60.0))
+    p.advance(0.06)
+    assert p.qd[ARM] == pytest.approx(2.0, abs=0.05)
+
+
+def test_head_drag_retards_the_club_and_dissipates():
+    speeds = {}
+    for drag in (None, HeadDrag(drag_area_m2=2e-3)):
+        p = plant(drag=drag)
+        p.apply(Command(15.0, 60.0))
+        p.advance(0.2)
+        speeds[drag is None] = p.qd[ARM] + p.qd[WRIST]
+        if drag is not None:
+            q, qd = p.q, p.qd
+            power = p._drag_generalized_forces(q, qd, drag) @ qd
+            assert power < 0.0
+    assert speeds[False] < speeds[True]
