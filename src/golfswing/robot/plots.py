@@ -14,9 +14,16 @@ if TYPE_CHECKING:
     from golfswing.robot.experiments import Emulation
 
 
-def plot_emulation(run: Emulation, path: str | None = None) -> Figure:
-    """One experiment: angles and rates of golfer and robot, the rate errors, torques."""
+def _until_robot_impact(run: Emulation):
+    """The histories up to the robot's impact (after it the brake acts)."""
     frame = run.to_pandas()
+    end = run.robot.impact_time_s
+    return frame if end is None else frame.loc[: end + 1e-12]
+
+
+def plot_emulation(run: Emulation, path: str | None = None) -> Figure:
+    """One experiment: angles and rates of golfer and robot, the rate errors, torques (until the robot's impact)."""
+    frame = _until_robot_impact(run)
     t = frame.index.to_numpy()
     figure = new_figure(11.0, 10.0)
     axes = figure.subplots(3, 2, sharex=True)
@@ -64,7 +71,7 @@ def plot_comparison_grid(runs: Sequence[Emulation], quantity: str, path: str, ti
     figure = new_figure(10.0, 3.0 * len(runs) + 1.0)
     axes = np.atleast_2d(figure.subplots(len(runs), 2, sharex=True))
     for row, run in enumerate(runs):
-        frame = run.to_pandas()
+        frame = _until_robot_impact(run)
         t = frame.index.to_numpy()
         for col, joint in enumerate(("alpha", "beta")):
             key = f"{joint}_deg" if quantity == "angle" else f"{joint}_rate"
