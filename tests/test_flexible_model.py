@@ -9,6 +9,7 @@ import pytest
 
 from golfswing import ActiveWrist, WristTorque, load_preset, simulate
 from golfswing.models import FlexibleSwingModel, RigidDoublePendulum
+from golfswing.models.shaft_modes import gauss_nodes
 from golfswing.params import FlexibleParams
 from golfswing.params.rigid import RigidArm, RigidClub, RigidParams, SwingSetup
 from golfswing.simulation import Tolerances, simulate_free
@@ -194,3 +195,42 @@ def test_more_modes_change_little(driver):
     v = [s.head_speed for s in speeds]
     assert abs(v[2] - v[1]) < abs(v[1] - v[0]) + 1e-3
     assert abs(v[2] - v[1]) < 0.05
+
+
+def test_stiffening_in_the_modal_equations_is_the_axial_force_of_eqs_3_12_to_3_15(robot):
+    """-d f_i/d q_j at q = 0 is K + int f_x phi_i' phi_j' (eqs 3-11, 3-13..3-15) minus the rotational softening."""
+    params = robot.with_changes(shaft={"n_modes": 2})
+    model = FlexibleSwingModel(params)
+    rho, a2, a3 = params.shaft.mass_per_length_kg_m, params.grip.length_m, params.shaft.length_m
+    a1, m_head = params.arm.length_m, params.head.mass_kg
+    lr = a2 + a3 + params.head.radius_m
+    x, w = gauss_nodes(a3)
+    dphi = model.modes.shapes(x, 1)
+    mi = model.integrals
+    for beta, da, db in ((-1.2, 9.0, 4.0), (0.4, 3.0, -14.0), (-2.5, 11.0, 20.0)):
+        omega = da + db
+        # eq 3-15 without the alpha'' term (that one sits in the mass matrix), and eq 3-14 for the head
+        fx = 0.5 * (a3 - x) * rho * ((2 * a2 + a3 + x + 2 * a1 * math.cos(beta)) * da**2
+                                     + 2 * (2 * a2 + a3 + x) * da * db + (2 * a2 + a3 + x) * db**2)  # fmt: skip
+        fx += m_head * (lr * omega**2 + a1 * math.cos(beta) * da**2)
+        geometric = (dphi * (w * fx)) @ dphi.T
+        softening = omega**2 * (mi.M + m_head * np.outer(mi.t, mi.t))
+        expected = mi.K + geometric - softening
+        q0 = np.array([0.3, beta, 0.0, 0.0])
+        qd = np.array([da, db, 0.0, 0.0])
+        h = 1e-7
+        numeric = np.empty((2, 2))
+        for j in range(2):
+            dq = np.zeros(4)
+            dq[2 + j] = h
+            numeric[:, j] = -(model.forces(q0 + dq, qd)[2:] - model.forces(q0 - dq, qd)[2:]) / (2 * h)
+        assert np.allclose(numeric, expected, rtol=1e-6, atol=1e-6 * np.abs(expected).max())
+        # the alpha'' part of eq 3-15 (and of -m_R A_x for the head) couples through the mass matrix
+        coupling = np.empty((2, 2))
+        for j in range(2):
+            dq = np.zeros(4)
+            dq[2 + j] = h
+            coupling[:, j] = (model.mass_matrix(q0 + dq)[2:, 0] - model.mass_matrix(q0 - dq)[2:, 0]) / (2 * h)
+        tail = -(a3 - x) * rho * a1 * math.sin(beta)
+        expected_coupling = (dphi * (w * tail)) @ dphi.T - m_head * a1 * math.sin(beta) * mi.C
+        assert np.allclose(coupling, expected_coupling, rtol=1e-6, atol=1e-9)
