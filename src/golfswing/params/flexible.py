@@ -63,6 +63,10 @@ class Shaft:
     def __post_init__(self) -> None:
         validate_section(self, "shaft")
         _as_tuple(self, "modal_damping_N_s_m")
+        from golfswing.models.shaft_modes import MAX_MODES  # lazy: models import params
+
+        if self.n_modes > MAX_MODES:
+            raise ParameterError(f"n_modes: at most {MAX_MODES} modes, got {self.n_modes}")
         if len(self.modal_damping_N_s_m) > self.n_modes:
             raise ParameterError(
                 f"[shaft] modal_damping_N_s_m: {len(self.modal_damping_N_s_m)} values for n_modes = {self.n_modes}"
