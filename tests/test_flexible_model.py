@@ -234,3 +234,20 @@ def test_stiffening_in_the_modal_equations_is_the_axial_force_of_eqs_3_12_to_3_1
         tail = -(a3 - x) * rho * a1 * math.sin(beta)
         expected_coupling = (dphi * (w * tail)) @ dphi.T - m_head * a1 * math.sin(beta) * mi.C
         assert np.allclose(coupling, expected_coupling, rtol=1e-6, atol=1e-9)
+
+
+def test_the_stopper_catches_a_wrist_pushed_back_and_lets_go_when_it_would_pull(robot):
+    wrist = ActiveWrist(WristTorque(-2.0), onset_deg=165.0)
+    swing = simulate(robot, criterion="stance-center", wrist=wrist)
+    names = [e.name for e in swing.events]
+    assert "stopper_contact" in names and names.index("stopper_release") > names.index("stopper_contact")
+    frame = swing.to_pandas()
+    assert frame["wrist"].min() >= math.radians(-90.0) - 1e-12
+    contact, release = swing.event("stopper_contact").time_s, swing.event("stopper_release").time_s
+    held = frame[(frame.index > contact) & (frame.index < release)]
+    assert len(held) > 5 and np.allclose(held["wrist_rate"], 0.0)
+    assert (held["wrist_torque"] >= -2.0 - 1e-9).all()  # the stopper pushes, never pulls
+    # the plastic impact's kinetic-energy loss is booked as dissipation: the balance still closes
+    assert abs(swing.energy.balance_residual_J) < 1e-8 * swing.energy.total_work_J
+    free = simulate(robot.with_changes(wrist={"stopper": False}), criterion="stance-center", wrist=wrist)
+    assert free.to_pandas()["wrist"].min() < math.radians(-90.0)  # without the stopper the wrist cocks further

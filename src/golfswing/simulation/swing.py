@@ -272,6 +272,28 @@ class _Run:
         if rise is not None:
             self.breakpoints = sorted({*self.breakpoints, t + rise})
 
+    def stopper_share(self, wrist_torque: Callable[[float], float]) -> Callable[[float, Vector], float]:
+        """The stopper's torque while it holds: the holding torque minus the applied wrist torque (N m)."""
+        return lambda t, y: self.holding_torque(t, y) - wrist_torque(t)
+
+    def stopper_contact(self, t: float, y: Vector) -> Vector:
+        """The wrist hits its stopper: a plastic impact stops beta' (impulse on the wrist coordinate only).
+
+        The other rates follow from the momentum balance M dq' = e_wrist * impulse; the kinetic energy
+        lost goes to the dissipated-energy column, so the energy balance still closes.
+        """
+        n, model = self.n, self.model
+        q, qd = y[:n], y[n : 2 * n]
+        flexibility = np.linalg.inv(model.mass_matrix(q))[:, WRIST]
+        after = qd - flexibility * (qd[WRIST] / flexibility[WRIST])
+        after[WRIST] = 0.0
+        lost = sum(model.kinetic_energies(q, qd).values()) - sum(model.kinetic_energies(q, after).values())
+        out = y.copy()
+        out[n : 2 * n] = after
+        out[2 * n + 2] += lost
+        self.record("stopper_contact", t, out)
+        return out
+
     def free_stage(self, t: float, y: Vector, window: _TorqueWindow | None, y0: Vector) -> SwingResult:
         if self.criterion.name == "vertical" and self.model.club_angle(y[: self.n]) >= 1.5 * math.pi:
             raise ImpactNotReached(
@@ -283,18 +305,21 @@ class _Run:
                 window.finished = True
             elif window.onset is not None and y[ARM] >= window.onset:
                 self.switch_on(window, t, y)
+        stopper = getattr(self.model, "stopper_angle", None)  # a one-sided wrist stop (rad) or None
+        held = False  # the wrist came back onto its stopper, which holds it until it would have to pull
         while True:
             wrist_torque = _zero if window is None else window.frozen()
-            events = [self.impact_event(False, wrist_torque)]
-            stopper = getattr(self.model, "stopper_angle", None)  # a one-sided wrist stop (rad) or None
-            if stopper is not None:
+            events = [self.impact_event(held, wrist_torque)]
+            if held:
+                events.append(Event("stopper_release", self.stopper_share(wrist_torque), -1))
+            elif stopper is not None:
                 events.append(Event("stopper", lambda t_, y_, s=stopper: y_[WRIST] - s, -1))
             if window is not None and not window.finished:
                 if window.on_since is None and window.onset is not None:
                     events.append(self.arm_angle_event("wrist_torque_on", window.onset))
                 elif window.on_since is not None and window.termination is not None:
                     events.append(self.arm_angle_event("wrist_torque_off", window.termination))
-            segment = self.advance(t, y, False, wrist_torque, events)
+            segment = self.advance(t, y, held, wrist_torque, events)
             t, y = segment.t1, segment.y1
             if segment.event == "impact":
                 self.record("impact", t, y)
@@ -302,10 +327,15 @@ class _Run:
                     self.model, self.wrist, self.shoulder, self.criterion, self.segments, self.events, y0, t, y
                 )
             if segment.event == "stopper":
-                raise SwingError(
-                    f"the wrist comes back onto its stopper at t = {t:.4f} s, arm angle "
-                    f"{math.degrees(y[ARM]):.2f} deg, before impact; re-engaging the stopper is not modelled"
-                )
+                y = self.stopper_contact(t, y)
+                held = self.stopper_share(wrist_torque)(t, y) >= 0.0
+                if not held:
+                    self.record("stopper_release", t, y)
+                continue
+            if segment.event == "stopper_release":
+                held = False
+                self.record("stopper_release", t, y)
+                continue
             if segment.event == "wrist_torque_on" and window is not None:
                 self.switch_on(window, t, y)
                 continue
