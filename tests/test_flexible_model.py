@@ -251,3 +251,26 @@ def test_the_stopper_catches_a_wrist_pushed_back_and_lets_go_when_it_would_pull(
     assert abs(swing.energy.balance_residual_J) < 1e-8 * swing.energy.total_work_J
     free = simulate(robot.with_changes(wrist={"stopper": False}), criterion="stance-center", wrist=wrist)
     assert free.to_pandas()["wrist"].min() < math.radians(-90.0)  # without the stopper the wrist cocks further
+
+
+def test_head_kinematics_are_eqs_3_33_to_3_36(driver):
+    model = FlexibleSwingModel(driver)
+    a1, lr = driver.arm.length_m, driver.grip.length_m + driver.shaft.length_m + driver.head.radius_m
+    t = model.integrals.t
+    for q, qd in _random_states(model, 10, seed=11):
+        qdd, _ = model.accelerations(q, qd, 40.0, 3.0, False)
+        al, th, w1, w = q[0], q[0] + q[1], qd[0], qd[0] + qd[1]
+        acc1, acc = qdd[0], qdd[0] + qdd[1]
+        yc, dyc, ddyc = t @ q[2:], t @ qd[2:], t @ qdd[2:]  # eq 3-33
+        vh = -a1 * math.sin(al) * w1 - lr * math.sin(th) * w - dyc * math.sin(th) - yc * math.cos(th) * w  # 3-34
+        dvh = (
+            -a1 * (math.cos(al) * w1**2 + math.sin(al) * acc1)
+            - lr * (math.cos(th) * w**2 + math.sin(th) * acc)
+            - ddyc * math.sin(th)
+            - 2 * dyc * math.cos(th) * w
+            + yc * (math.sin(th) * w**2 - math.cos(th) * acc)
+        )  # eq 3-35
+        ph = a1 * math.cos(al) + lr * math.cos(th) - yc * math.sin(th)  # eq 3-36
+        assert model.head_velocity(q, qd)[0] == pytest.approx(vh, rel=1e-12, abs=1e-12)
+        assert model.head_acceleration(q, qd, qdd)[0] == pytest.approx(dvh, rel=1e-10, abs=1e-9)
+        assert model.head_position(q)[0] == pytest.approx(ph, rel=1e-12, abs=1e-12)
