@@ -33,6 +33,10 @@ def test_simulate_flexible_json_has_the_rigid_blocks_and_a_shaft_block(cli):
     assert {"tip_deflection_m", "strain_energy_J", "strain_energy_change_J", "modes_hz"} <= set(data["shaft"])
     assert data["impact"]["ball_position_m"] == pytest.approx(0.0, abs=1e-9)
     assert abs(data["energy"]["balance_residual_J"]) < 1e-8
+    bodies = data["bodies"]
+    club = bodies["grip_kinetic_J"] + bodies["shaft_kinetic_J"] + bodies["head_kinetic_J"]
+    assert club == pytest.approx(data["energy"]["club_kinetic_J"], rel=1e-12)
+    assert bodies["arm_kinetic_J"] == pytest.approx(data["energy"]["arm_kinetic_J"], rel=1e-12)
 
 
 def _write_measured(path, wrist_values):

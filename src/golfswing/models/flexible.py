@@ -247,7 +247,7 @@ class FlexibleSwingModel(SwingModel):
 
     def impact_extras(self, y_impact: Vector, y0: Vector) -> dict[str, dict[str, object]]:
         n = self._dof
-        q, q0 = y_impact[:n], y0[:n]
+        q, q0, qd = y_impact[:n], y0[:n], y_impact[n : 2 * n]
         strain, strain0 = self.elastic_energy(q), self.elastic_energy(q0)
         return {
             "shaft": {
@@ -257,7 +257,8 @@ class FlexibleSwingModel(SwingModel):
                 "modes_hz": list(self.frequencies_hz),
                 "mode_amplitudes_m": [float(v) for v in q[2:]],
                 "tip_foreshortening_m": self.tip_foreshortening(q),
-            }
+            },
+            "bodies": {f"{body}_kinetic_J": value for body, value in self.kinetic_energies(q, qd).items()},
         }
 
     def link_points(self, q: Vector) -> NDArray[np.float64]:
