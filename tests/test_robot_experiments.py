@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from golfswing.robot.experiments import emulate
@@ -105,7 +106,8 @@ def test_results_as_tables_and_figure(runs, tmp_path):
 
 
 def test_cli_robot_json(cli, tmp_path):
-    done = cli("robot", "--golfer-arm-mass", "3", "--period-ms", "4", "--json", "--plot", str(tmp_path / "r.png"))
+    done = cli("robot", "--golfer-arm-mass", "3", "--period-ms", "4", "--json", "--plot", str(tmp_path / "r.png"),
+               "--csv", str(tmp_path / "r.csv"))  # fmt: skip
     assert done.code == 0, done.stderr
     data = json.loads(done.stdout)
     for signal in ("alpha_rad", "alpha_rate_rad_s", "beta_rad", "beta_rate_rad_s"):
@@ -114,6 +116,8 @@ def test_cli_robot_json(cli, tmp_path):
     assert set(data["golfer_peaks"]) >= {"arm_rate_rad_s", "club_rate_rad_s"}
     assert data["golfer"]["name"] == "H2" and data["robot"]["period_ms"] == 4.0
     assert (tmp_path / "r.png").exists()
+    frame = pd.read_csv(tmp_path / "r.csv")
+    assert {"time_s", "golfer_alpha_rate", "robot_alpha_rate", "reference_rate"} <= set(frame.columns)
 
 
 def test_cli_robot_bad_input_is_one_line(cli, tmp_path):

@@ -90,3 +90,25 @@ def test_head_drag_retards_the_club_and_dissipates():
             power = p._drag_generalized_forces(q, qd, drag) @ qd
             assert power < 0.0
     assert speeds[False] < speeds[True]
+
+
+def test_rigid_club_plant_has_the_same_interaction_identity():
+    # a rigid stand-in club (no viscosity): the couple from the arm's balance is minus the stopper's torque
+    from golfswing.models.rigid import RigidDoublePendulum
+    from golfswing.params.rigid import RigidArm, RigidClub, RigidParams, SwingSetup
+
+    params = RigidParams(
+        RigidArm(3.779, 0.3, 0.15, 0.082),
+        RigidClub(0.784, 0.615, 0.144, 0.012, 0.06),
+        SwingSetup(0.0, 0.0, 120.0, -90.0),
+    )
+    p = RobotPlant(RigidDoublePendulum(params))
+    p.apply(Command(6.0, 60.0))
+    seen_free = False
+    for _ in range(300):
+        p.advance(1e-3)
+        s = p.sample()
+        expected = -s.holding_torque_Nm if s.wrist_locked else 0.0
+        assert s.reaction_torque_Nm == pytest.approx(expected, abs=1e-9)
+        seen_free |= not s.wrist_locked
+    assert seen_free
