@@ -94,19 +94,16 @@ def _chapter_animation(chapter: str, path: Path) -> bool:
     if chapter == "ch2":
         result = simulate(preset="lampsa-driver")
     elif chapter == "ch3" and "driver" in presets:
-        from golfswing.actuation.wrist import ActiveWrist, WristTorque
+        from golfswing.reproduction.ch3 import PRESET, wrist_action
 
-        result = simulate(preset="driver", wrist=ActiveWrist(WristTorque(8.0, slope_Nm_s=80.0), onset_deg=210.0))
+        result = simulate(preset=PRESET, wrist=wrist_action("positive"))
     elif chapter == "ch4" and "ch4-golfer" in presets:
         from golfswing.params.presets import load_preset
         from golfswing.simulation.normalized import simulate_normalized
 
         result = simulate_normalized(load_preset("ch4-golfer"))  # type: ignore[arg-type]
-    elif chapter == "ch5":
-        golfer = next((p for p in sorted(presets) if p.lower() in {"golfer-h1", "h1"}), None)
-        if golfer is None:
-            return False
-        result = simulate(preset=golfer, criterion="stance-center")
+    elif chapter == "ch5" and "golfer-h1" in presets:
+        result = simulate(preset="golfer-h1", criterion="stance-center")
     else:
         return False
     animate_swing(result, path, frames=48, fps=12)
