@@ -112,3 +112,26 @@ def test_rigid_club_plant_has_the_same_interaction_identity():
         assert s.reaction_torque_Nm == pytest.approx(expected, abs=1e-9)
         seen_free |= not s.wrist_locked
     assert seen_free
+
+
+def test_motor_work_goes_into_kinetic_and_strain_energy_and_damping():
+    model = FlexibleSwingModel(robot_params())
+    p = RobotPlant(model)
+    p.apply(Command(8.0, 60.0))
+
+    def energy(s):
+        return sum(model.kinetic_energies(s.q, s.qd).values()) + model.elastic_energy(s.q)
+
+    first = previous = p.sample()
+    work = dissipated = 0.0
+    for _ in range(3000):  # 0.3 s: stopper release at ~0.09 s, then free
+        p.advance(1e-4)
+        s = p.sample()
+        h = s.time_s - previous.time_s
+        work += 0.5 * h * (previous.motor_torque_Nm * previous.qd[ARM] + s.motor_torque_Nm * s.qd[ARM])
+        dissipated += 0.5 * h * (model.dissipation_power(previous.q, previous.qd) + model.dissipation_power(s.q, s.qd))
+        previous = s
+    assert "release" in dict(p.events)
+    residual = work - dissipated - (energy(s) - energy(first))
+    assert abs(residual) < 1e-5 * work  # the trapezoid quadrature's error, the stopper does no work
+    assert dissipated > 0.0
