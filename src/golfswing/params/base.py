@@ -75,13 +75,21 @@ class ParameterSet:
             lines.append("")
             lines.append(f"[{field.name}]")
             for key, value in section_to_mapping(section).items():
-                rendered = tomli_w.dumps({key: value}).strip()
+                rendered = _inline(key, value)
                 lines.append(f"{rendered}  # {docs[key]}")
         return "\n".join(lines) + "\n"
 
     def replace(self: P, **sections: Any) -> P:
         """A copy with whole sections replaced."""
         return dataclasses.replace(self, **sections)  # type: ignore[type-var]
+
+
+def _inline(key: str, value: Any) -> str:
+    """``key = value`` on one line (tomli_w spreads arrays over several)."""
+    if isinstance(value, (list, tuple)):
+        items = ", ".join(tomli_w.dumps({"v": v})[4:].strip() for v in value)
+        return f"{key} = [{items}]"
+    return tomli_w.dumps({key: value}).strip()
 
 
 def registered_models() -> dict[str, type[ParameterSet]]:

@@ -108,7 +108,11 @@ def section_from_mapping(cls: type[T], data: Any, *, section: str, source: str |
     try:
         return cls(**values)
     except ParameterError as exc:
-        raise ParameterError(f"{where} {exc}") from None
+        # checks in __post_init__ name their section already; add only the file
+        message = str(exc)
+        if message.startswith(f"[{section}]"):
+            message = message[len(section) + 2 :].lstrip()
+        raise ParameterError(f"{where} {message}") from None
 
 
 def validate_section(obj: Any, section: str = "") -> None:
