@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import itertools
 import shutil
+import subprocess
 
 import numpy as np
 import pytest
@@ -57,7 +58,14 @@ def test_animation_rejects_unknown_formats_and_writes_nothing(tmp_path):
 @pytest.mark.skipif(not ffmpeg_available(), reason="ffmpeg not on PATH: MP4 output not available")
 def test_mp4_where_ffmpeg_exists(tmp_path):
     path = animate_swing(simulate(preset="lampsa-driver"), tmp_path / "nw.mp4", frames=6)
-    assert path.stat().st_size > 1000 and shutil.which("ffmpeg")
+    assert path.read_bytes()[4:8] == b"ftyp"
+    if shutil.which("ffprobe"):
+        probe = subprocess.run(
+            ["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+             "stream=nb_read_frames", "-of", "csv=p=0", str(path)],
+            capture_output=True, text=True, check=True,
+        )  # fmt: skip
+        assert int(probe.stdout.strip()) == 6
 
 
 def test_animate_cli(cli, tmp_path):
