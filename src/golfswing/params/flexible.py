@@ -8,11 +8,11 @@ bending is expanded in ``n_modes`` clamped-tip-mass modes (eqs 3-20..3-30).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from golfswing.errors import ParameterError
 from golfswing.params.base import ParameterSet
+from golfswing.params.plane import InclinedPlane
 from golfswing.params.schema import flag, integer, numbers, quantity, text, validate_section
 
 
@@ -103,7 +103,7 @@ class FlexibleWrist:
 
 
 @dataclass(frozen=True)
-class FlexibleSetup:
+class FlexibleSetup(InclinedPlane):
     """Plane, gravity, initial state and default shoulder torque of a flexible swing."""
 
     plane_inclination_deg: float = quantity("phi, inclination of the swing plane to the ground", bound="nonnegative")
@@ -127,15 +127,9 @@ class FlexibleSetup:
         validate_section(self, "setup")
         _as_tuple(self, "mode_amplitudes_m")
         _as_tuple(self, "mode_rates_m_s")
-        if self.plane_inclination_deg > 90.0:
-            raise ParameterError("[setup] plane_inclination_deg: must be at most 90")
+        self.check_inclination()
         if self.preload_shaft and self.mode_amplitudes_m:
             raise ParameterError("[setup] preload_shaft: give either preload_shaft = true or mode_amplitudes_m")
-
-    @property
-    def in_plane_gravity(self) -> float:
-        """g0 = g sin(phi), gravity along -Y in the swing plane (m/s^2)."""
-        return self.gravity_m_s2 * math.sin(math.radians(self.plane_inclination_deg))
 
 
 @dataclass(frozen=True)

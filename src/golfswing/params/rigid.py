@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from golfswing.errors import ParameterError
 from golfswing.params.base import ParameterSet
+from golfswing.params.plane import InclinedPlane
 from golfswing.params.schema import quantity, text, validate_section
 
 
@@ -59,7 +59,7 @@ class RigidClub:
 
 
 @dataclass(frozen=True)
-class SwingSetup:
+class SwingSetup(InclinedPlane):
     """Plane, gravity, initial state and default shoulder torque of a swing."""
 
     plane_inclination_deg: float = quantity("phi, inclination of the swing plane to the ground", bound="nonnegative")
@@ -75,13 +75,7 @@ class SwingSetup:
 
     def __post_init__(self) -> None:
         validate_section(self, "setup")
-        if self.plane_inclination_deg > 90.0:
-            raise ParameterError("[setup] plane_inclination_deg: must be at most 90")
-
-    @property
-    def in_plane_gravity(self) -> float:
-        """g0 = g sin(phi), gravity along -Y in the swing plane (m/s^2)."""
-        return self.gravity_m_s2 * math.sin(math.radians(self.plane_inclination_deg))
+        self.check_inclination()
 
 
 @dataclass(frozen=True)
