@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 
 from golfswing.actuation.profiles import TorqueProfile, Trapezoid
 from golfswing.errors import ParameterError
+from golfswing.robot.checks import require_nonnegative, require_positive
 from golfswing.robot.estimator import KalmanDesign, VelocityKalmanFilter
 from golfswing.robot.interface import Command, Measurement
 from golfswing.robot.sensors import SensorSuite
@@ -78,7 +79,9 @@ class ImpedanceConfig:
     kalman: KalmanDesign | None = field(default=None)
 
     def __post_init__(self) -> None:
-        positive = (
+        require_positive(
+            "controller",
+            self,
             "golfer_arm_inertia_kg_m2",
             "period_s",
             "arm_length_m",
@@ -89,14 +92,7 @@ class ImpedanceConfig:
             "one_axis_range_N",
             "clock_tolerance",
         )
-        for name in positive:
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ParameterError(f"controller {name}: must be positive, got {value!r}")
-        for name in ("sensor_mass_kg", "wrist_viscosity_Nms_rad"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value >= 0):
-                raise ParameterError(f"controller {name}: must not be negative, got {value!r}")
+        require_nonnegative("controller", self, "sensor_mass_kg", "wrist_viscosity_Nms_rad")
         if self.kalman is not None and not math.isclose(self.kalman.period_s, self.period_s):
             raise ParameterError(
                 f"controller kalman.period_s: {self.kalman.period_s!r} s differs from "

@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import solve_discrete_are
 
-from golfswing.errors import ParameterError
+from golfswing.robot.checks import require_positive
 
 Matrix = NDArray[np.float64]
 
@@ -43,10 +43,7 @@ class KalmanDesign:
     acceleration_std_rad_s2: float = 300.0
 
     def __post_init__(self) -> None:
-        for name in ("period_s", "measurement_std_rad", "acceleration_std_rad_s2"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ParameterError(f"Kalman filter {name}: must be positive, got {value!r}")
+        require_positive("Kalman filter", self, "period_s", "measurement_std_rad", "acceleration_std_rad_s2")
 
     @property
     def A(self) -> Matrix:

@@ -23,7 +23,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from golfswing.errors import ParameterError
+from golfswing.robot.checks import require_nonnegative, require_positive
 
 
 @dataclass(frozen=True)
@@ -36,14 +36,8 @@ class VelocityDriver:
     anti_windup_time_s: float = 0.002
 
     def __post_init__(self) -> None:
-        for name in ("proportional_gain_Nm_s_rad", "torque_limit_Nm", "anti_windup_time_s"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ParameterError(f"motor driver {name}: must be positive, got {value!r}")
-        if not (math.isfinite(self.integral_gain_Nm_rad) and self.integral_gain_Nm_rad >= 0):
-            raise ParameterError(
-                f"motor driver integral_gain_Nm_rad: must not be negative, got {self.integral_gain_Nm_rad!r}"
-            )
+        require_positive("motor driver", self, "proportional_gain_Nm_s_rad", "torque_limit_Nm", "anti_windup_time_s")
+        require_nonnegative("motor driver", self, "integral_gain_Nm_rad")
 
     def torque(
         self, reference_rad_s: float, rate_rad_s: float, integral_rad: float, limit_Nm: float

@@ -38,6 +38,7 @@ from numpy.typing import NDArray
 
 from golfswing.errors import ParameterError
 from golfswing.models.base import ARM, WRIST, SwingModel
+from golfswing.robot.checks import require_positive
 from golfswing.robot.interface import Command
 from golfswing.robot.motor import VelocityDriver
 from golfswing.robot.sensors import SensorTruth
@@ -114,10 +115,7 @@ class RobotHardware:
     stopper: bool = True
 
     def __post_init__(self) -> None:
-        for name in ("brake_torque_Nm", "step_s"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ParameterError(f"robot {name}: must be positive, got {value!r}")
+        require_positive("robot", self, "brake_torque_Nm", "step_s")
 
 
 @dataclass(frozen=True)

@@ -26,21 +26,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from golfswing.errors import ParameterError
+from golfswing.robot.checks import require_nonnegative, require_positive
 from golfswing.robot.interface import Measurement
 
 TWO_PI = 2.0 * math.pi
-
-
-def _check_positive(owner: str, **values: float) -> None:
-    for name, value in values.items():
-        if not (math.isfinite(value) and value > 0):
-            raise ParameterError(f"{owner} {name}: must be positive, got {value!r}")
-
-
-def _check_nonnegative(owner: str, **values: float) -> None:
-    for name, value in values.items():
-        if not (math.isfinite(value) and value >= 0):
-            raise ParameterError(f"{owner} {name}: must not be negative, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -65,7 +54,7 @@ class RotarySensor:
             raise ParameterError(
                 f"{self.name} pulses_per_rev: must be a whole number >= 1, got {self.pulses_per_rev!r}"
             )
-        _check_nonnegative(self.name, noise_counts=self.noise_counts)
+        require_nonnegative(self.name, self, "noise_counts")
 
     @property
     def resolution_rad(self) -> float:
@@ -110,8 +99,8 @@ class SixAxisForceSensor:
     ideal: bool = False
 
     def __post_init__(self) -> None:
-        _check_nonnegative("6-axis force sensor", mass_kg=self.mass_kg, noise_std_N=self.noise_std_N)
-        _check_positive("6-axis force sensor", range_N=self.range_N, resolution_N=self.resolution_N)
+        require_nonnegative("6-axis force sensor", self, "mass_kg", "noise_std_N")
+        require_positive("6-axis force sensor", self, "range_N", "resolution_N")
 
     def read(self, force_sensor_axes_N: tuple[float, float], rng: np.random.Generator) -> tuple[float, float]:
         """(TX, TY) for the true force transmitted through the sensor, in its axes (N)."""
@@ -149,9 +138,8 @@ class OneAxisForceSensor:
     ideal: bool = False
 
     def __post_init__(self) -> None:
-        _check_positive("1-axis force sensor", lever_arm_m=self.lever_arm_m, range_N=self.range_N)
-        _check_positive("1-axis force sensor", resolution_N=self.resolution_N)
-        _check_nonnegative("1-axis force sensor", noise_std_N=self.noise_std_N)
+        require_positive("1-axis force sensor", self, "lever_arm_m", "range_N", "resolution_N")
+        require_nonnegative("1-axis force sensor", self, "noise_std_N")
 
     def read(self, force_N: float, rng: np.random.Generator) -> float:
         if self.ideal:
