@@ -44,6 +44,8 @@ from golfswing.robot.motor import VelocityDriver
 from golfswing.robot.sensors import SensorTruth
 
 Vector = NDArray[np.float64]
+#: y', motor torque (N m), brake torque (N m), stopper holding torque (N m)
+Derivative = tuple[Vector, float, float, float]
 EVENT_TIME_TOLERANCE_S = 1e-12
 RELEASE_TOLERANCE_NM = 1e-9
 
@@ -164,9 +166,11 @@ class RobotPlant:
         self.impact_state: Vector | None = None
         self.release_time: float | None = None
         self.events: list[tuple[str, float]] = []
-        self._head_was_negative = self.model.head_position(q0)[0] < 0.0
         self._brake_direction = 1.0
-        self._k1: tuple[Vector, float, float, float] | None = None
+        # what is known about the current state y (None: not worked out yet)
+        self._k1: Derivative | None = None
+        self._head_x: float | None = None
+        self._head_was_negative = self._head_x_now() < 0.0
 
     @property
     def q(self) -> Vector:
@@ -175,6 +179,12 @@ class RobotPlant:
     @property
     def qd(self) -> Vector:
         return self.y[self.n : 2 * self.n]
+
+    def _head_x_now(self) -> float:
+        """The head's X at the current state (m), worked out once per state."""
+        if self._head_x is None:
+            self._head_x = self.model.head_position(self.q)[0]
+        return self._head_x
 
     def apply(self, command: Command) -> None:
         """The driver takes a new command (held until the next one); the brake latches on."""
@@ -186,7 +196,7 @@ class RobotPlant:
         self._k1 = None
 
     # -- dynamics ------------------------------------------------------------------
-    def _derivative(self, y: Vector, locked: bool, arm_held: bool) -> tuple[Vector, float, float, float]:
+    def _derivative(self, y: Vector, locked: bool, arm_held: bool) -> Derivative:
         """(y', motor torque, brake torque, stopper holding torque) at state ``y``."""
         n = self.n
         q, qd = y[:n], y[n : 2 * n]
@@ -257,9 +267,12 @@ class RobotPlant:
                 self._k1 = self._derivative(self.y, self.locked, self.arm_held)
             k1 = self._k1[0]
             y_new = self._rk4(self.y, remaining, self.locked, self.arm_held, k1)
-            event, s = self._first_event(self.y, y_new, remaining, k1)
+            # the event checks need these at the step's end; without an event they are the next step's start
+            k1_new = self._derivative(y_new, True, self.arm_held) if self.locked else None
+            x_new = self.model.head_position(y_new[: self.n])[0] if self.impact_time is None else None
+            event, s = self._first_event(self.y, y_new, remaining, k1, k1_new, x_new)
             if event is None:
-                self._commit(y_new, remaining)
+                self._commit(y_new, remaining, k1_new, x_new)
                 remaining = 0.0
                 continue
             y_event = self._rk4(self.y, s, self.locked, self.arm_held, k1) if s > 0 else self.y.copy()
@@ -267,11 +280,13 @@ class RobotPlant:
             remaining -= s
             self._handle(event)
 
-    def _commit(self, y: Vector, dt: float) -> None:
+    def _commit(self, y: Vector, dt: float, k1: Derivative | None = None, head_x: float | None = None) -> None:
+        """Make ``y`` the state ``dt`` later; ``k1`` and ``head_x`` are its derivative and head X if known."""
         self.y = y
         self.t += dt
-        self._k1 = None
-        if self.impact_time is None and self.model.head_position(y[: self.n])[0] < 0.0:
+        self._k1 = k1
+        self._head_x = head_x
+        if self.impact_time is None and self._head_x_now() < 0.0:
             self._head_was_negative = True
         if self.braked and not self.arm_held and self.y[self.n + ARM] * self._brake_direction <= 0.0:
             self._hold_arm()
@@ -280,25 +295,27 @@ class RobotPlant:
         # the Coulomb brake has brought the arm to rest: from here on it holds it
         self.y[self.n + ARM] = 0.0
         self.arm_held = True
+        self._k1 = None
         self.events.append(("arm_stopped", self.t))
 
     # -- events ---------------------------------------------------------------------
-    def _first_event(self, y0: Vector, y1: Vector, h: float, k1: Vector) -> tuple[str | None, float]:
+    def _first_event(
+        self, y0: Vector, y1: Vector, h: float, k1: Vector, k1_end: Derivative | None, head_x_end: float | None
+    ) -> tuple[str | None, float]:
+        """The first event in the step y0 -> y1 of length h, and when; ``k1_end`` (while locked) and
+        ``head_x_end`` (before impact) are the derivative and the head's X at y1."""
         candidates: list[tuple[float, str]] = []
         n = self.n
-        if self.locked:
+        if k1_end is not None:
             # the stopper lets go once it would have to pull (a hair below zero, so that the
             # club resting on it under no load at the start is not "released")
-            holding = self._derivative(y1, True, self.arm_held)[3]
-            if holding < -RELEASE_TOLERANCE_NM:
+            if k1_end[3] < -RELEASE_TOLERANCE_NM:
                 release = lambda y: self._derivative(y, True, self.arm_held)[3] + RELEASE_TOLERANCE_NM  # noqa: E731
                 candidates.append((self._root(y0, h, k1, release), "release"))
         elif self.hardware.stopper and y1[WRIST] < self.stopper_angle:
             candidates.append((self._root(y0, h, k1, lambda y: y[WRIST] - self.stopper_angle), "stopper_contact"))
-        if self.impact_time is None:
-            x1 = self.model.head_position(y1[:n])[0]
-            if self._head_was_negative and x1 >= 0.0:
-                candidates.append((self._root(y0, h, k1, lambda y: self.model.head_position(y[:n])[0]), "impact"))
+        if head_x_end is not None and self._head_was_negative and head_x_end >= 0.0:
+            candidates.append((self._root(y0, h, k1, lambda y: self.model.head_position(y[:n])[0]), "impact"))
         if not candidates:
             return None, h
         s, name = min(candidates)
@@ -339,6 +356,7 @@ class RobotPlant:
         self.y[n : 2 * n] = qd + column * impulse
         self.y[n + WRIST] = 0.0
         self.y[WRIST] = self.stopper_angle
+        self._head_x = None
         self.locked = True
 
     # -- what the sensors and the logs see -----------------------------------------
@@ -369,7 +387,7 @@ class RobotPlant:
             on_arm,
             perpendicular,
             couple,
-            self.model.head_position(q)[0],
+            self._head_x_now(),
         )
 
     def _force_of_arm_on_club(self, q: Vector, qd: Vector, qdd: Vector) -> tuple[float, float]:
