@@ -172,12 +172,13 @@ class ImpedanceController:
         """One control period: the sample taken now -> the command for the coming period."""
         if self.stop_reason is not None:
             return self._stop(self.stop_reason)
-        fault = self._fault(m)
+        alpha = self._unwrap(m.arm_angle_rad)
+        fault = self._fault(m, alpha)
         if fault is not None:
             return self._stop(fault)
+        self._alpha_prev_wrapped, self._alpha = m.arm_angle_rad, alpha
         cfg = self.config
         dt = cfg.period_s
-        alpha = self._unwrap(m.arm_angle_rad)
         beta = m.wrist_angle_rad
         first = self._n == 0
         if first:
@@ -226,7 +227,8 @@ class ImpedanceController:
         self.stop_reason = reason
         return Command(0.0, self.config.torque_limit_Nm, brake=True, stop_reason=reason)
 
-    def _fault(self, m: Measurement) -> str | None:
+    def _fault(self, m: Measurement, alpha: float) -> str | None:
+        """Why the sample ``m`` (arm angle ``alpha`` unwrapped, rad) must stop the robot, or None."""
         cfg = self.config
         bad = m.non_finite_field()
         if bad is not None:
@@ -244,7 +246,6 @@ class ImpedanceController:
             return f"sensor fault: 1-axis force sensor saturated (F_n {m.stopper_force_N:.1f} N)"
         if not 0.0 <= m.arm_angle_rad < TWO_PI + 1e-12:
             return f"sensor fault: resolver reading {m.arm_angle_rad!r} rad outside [0, 2 pi)"
-        alpha = self._unwrap(m.arm_angle_rad, commit=False)
         lo, hi = cfg.arm_angle_limits_rad
         if not lo <= alpha <= hi:
             return (
@@ -259,13 +260,12 @@ class ImpedanceController:
             )
         return None
 
-    def _unwrap(self, wrapped: float, commit: bool = True) -> float:
-        """The resolver's [0, 2 pi) reading made continuous (the arm turns less than pi per period)."""
+    def _unwrap(self, wrapped: float) -> float:
+        """The resolver's [0, 2 pi) reading made continuous with the last accepted one (rad).
+
+        The arm turns less than pi per period, so the nearest turn is the right one.
+        """
         if math.isnan(self._alpha_prev_wrapped):
-            alpha = wrapped
-        else:
-            delta = (wrapped - self._alpha_prev_wrapped + math.pi) % TWO_PI - math.pi
-            alpha = self._alpha + delta
-        if commit:
-            self._alpha_prev_wrapped, self._alpha = wrapped, alpha
-        return alpha
+            return wrapped
+        turn = (wrapped - self._alpha_prev_wrapped + math.pi) % TWO_PI - math.pi
+        return self._alpha + turn
