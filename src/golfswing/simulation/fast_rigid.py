@@ -161,23 +161,29 @@ def _event_value(kind, level, coef, t, y, drive, locked):
 
 
 # -- DOP853 step, dense output, root location --------------------------------------------
-@njit(cache=True, nogil=True)
-def _step(coef, drive, locked, t, y, h, K, ytmp, y_new):
-    """One trial step from (t, y) with K[0] = f(t, y); fills K[1..12], y_new; returns the error norm."""
-    for s in range(1, 12):
+# inlined in numba's IR so each caller's constant stage range is unrolled as before
+@njit(cache=True, nogil=True, inline="always")
+def _stages(coef, drive, locked, t, y, h, K, ytmp, first, stop):
+    """Fill the stage derivatives K[first..stop-1] of a step of size h from (t, y)."""
+    for s in range(first, stop):
         for j in range(N_STATE):
             acc = 0.0
             for i in range(s):
                 acc += _A[s, i] * K[i, j]
             ytmp[j] = y[j] + h * acc
         _rhs(coef, t + _C[s] * h, ytmp, drive, locked, K[s])
+
+
+@njit(cache=True, nogil=True)
+def _step(coef, drive, locked, t, y, h, K, ytmp, y_new):
+    """One trial step from (t, y) with K[0] = f(t, y); fills K[1..12] and y_new (see _error_norm)."""
+    _stages(coef, drive, locked, t, y, h, K, ytmp, 1, 12)
     for j in range(N_STATE):
         acc = 0.0
         for i in range(12):
             acc += _B[i] * K[i, j]
         y_new[j] = y[j] + h * acc
     _rhs(coef, t + h, y_new, drive, locked, K[12])
-    return 0.0
 
 
 @njit(cache=True, nogil=True)
@@ -203,13 +209,7 @@ def _error_norm(K, h, y, y_new, rtol, atol):
 @njit(cache=True, nogil=True)
 def _dense_coefficients(coef, drive, locked, t, y, h, y_new, K, ytmp, F):
     """The 7th-order interpolant of the last step (needs stages 13-15)."""
-    for s in range(13, 16):
-        for j in range(N_STATE):
-            acc = 0.0
-            for i in range(s):
-                acc += _A[s, i] * K[i, j]
-            ytmp[j] = y[j] + h * acc
-        _rhs(coef, t + _C[s] * h, ytmp, drive, locked, K[s])
+    _stages(coef, drive, locked, t, y, h, K, ytmp, 13, 16)
     for j in range(N_STATE):
         dy = y_new[j] - y[j]
         F[0, j] = dy
@@ -302,6 +302,16 @@ def _initial_step(coef, drive, locked, t0, y0, f0, rtol, atol, t_bound, ytmp, ft
 
 # -- one run ------------------------------------------------------------------------------
 @njit(cache=True, nogil=True)
+def _next_bound(breaks, t, t_max):
+    """The first torque breakpoint after t (s), or t_max when none comes before it."""
+    bound = t_max
+    for b in range(breaks.shape[0]):
+        if breaks[b] > t + 1e-12 and breaks[b] < bound:
+            bound = breaks[b]
+    return bound
+
+
+@njit(cache=True, nogil=True)
 def _run(
     coef,
     drive,
@@ -373,20 +383,12 @@ def _run(
         while next_deg < N_DEG and next_deg * _RAD < y[0]:
             next_deg += 1
     h = h0
-    n_breaks = breaks.shape[0]
     if h <= 0.0:
-        bound = t_max
-        for b in range(n_breaks):
-            if breaks[b] > t + 1e-12 and breaks[b] < bound:
-                bound = breaks[b]
-        h = _initial_step(coef, drive, locked, t, y, K[0], rtol, atol, bound, ytmp, ftmp)
+        h = _initial_step(coef, drive, locked, t, y, K[0], rtol, atol, _next_bound(breaks, t, t_max), ytmp, ftmp)
     last_h = h
     while True:
         # never step across a breakpoint or t_max
-        bound = t_max
-        for b in range(n_breaks):
-            if breaks[b] > t + 1e-12 and breaks[b] < bound:
-                bound = breaks[b]
+        bound = _next_bound(breaks, t, t_max)
         rejected = False
         while True:
             if h < 10.0 * _EPS * max(abs(t), 1.0):
