@@ -385,9 +385,8 @@ class Chapter2Sweep:
         if len(terms) == 0:
             return 1
         need_t = self._need(on, terms) & need[None, :]
-        t_out, y_out, _ = self.fast.branches(
-            on.record_t[terms], on.record_y[terms], on.record_h[terms], 0.0, need_t, slope, switched_on=False
-        )
+        # the torque is off from each termination on
+        t_out, y_out, _ = self.fast.branches(on.record_t[terms], on.record_y[terms], on.record_h[terms], 0.0, need_t)
         for c in (MAXIMUM, VERTICAL):
             ok = need_t[:, c] & np.isfinite(t_out[:, c])
             rows.add("AW", torque, c, t_out[ok, c], y_out[ok, c], np.nan, onset, terms[ok], 0.0)

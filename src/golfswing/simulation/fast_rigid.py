@@ -752,13 +752,11 @@ class FastRigidSwing:
         wrist_Nm: NDArray[np.float64] | float,
         need: NDArray[np.bool_],
         slope_Nm_s: float = 0.0,
-        switched_on: bool = True,
     ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.int64]]:
         """Free runs from many states at once: (impact times (n, 2), impact states (n, 2, 6), outcomes).
 
         ``wrist_Nm`` is the torque from each start on (0 = off).  A ramped wrist
-        torque (``slope_Nm_s``) starts rising at each run's own start time when
-        ``switched_on``.
+        torque (``slope_Nm_s``, N m/s) starts rising at each run's own start time.
         """
         n = len(t0s)
         torque = np.broadcast_to(np.asarray(wrist_Nm, dtype=np.float64), (n,))
@@ -766,12 +764,12 @@ class FastRigidSwing:
         drives[:, D_SHOULDER] = self.shoulder_peak_Nm
         drives[:, D_SHOULDER_RISE] = self.shoulder_rise_s
         drives[:, D_WRIST] = torque
-        drives[:, D_WRIST_SLOPE] = slope_Nm_s if switched_on else 0.0
+        drives[:, D_WRIST_SLOPE] = slope_Nm_s
         drives[:, D_WRIST_ON] = t0s
         breaks = np.full((n, 2), np.inf)
         if self.shoulder_rise_s > 0:
             breaks[:, 0] = self.shoulder_rise_s
-        if slope_Nm_s > 0 and switched_on:
+        if slope_Nm_s > 0:
             with np.errstate(divide="ignore"):
                 breaks[:, 1] = np.where(torque != 0, t0s + np.abs(torque) / slope_Nm_s, np.inf)
         out_t = np.empty((n, 2))
