@@ -13,6 +13,7 @@ knows how the equations are integrated.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from typing import ClassVar
 
 import numpy as np
@@ -31,6 +32,14 @@ class SwingModel(ABC):
 
     name: ClassVar[str]
     params: ParameterSet
+
+    state_derivative: Callable[[Vector, float, float, bool], Vector] | None = None
+    """Optional compiled right-hand side of the phase machine's whole state.
+
+    ``state_derivative(y, tau_shoulder, tau_wrist, locked)`` returns d/dt of
+    y = [q, q', W_shoulder, W_wrist, E_dissipated] (rad, rad/s, J); the
+    simulation calls it instead of :meth:`accelerations` when a model sets it.
+    """
 
     @property
     @abstractmethod
@@ -78,6 +87,11 @@ class SwingModel(ABC):
 
     @abstractmethod
     def head_acceleration(self, q: Vector, qd: Vector, qdd: Vector) -> tuple[float, float]: ...
+
+    @property
+    def stopper_angle(self) -> float | None:
+        """Wrist angle (rad) of a one-sided stop the club cannot cock past, or None without a stopper."""
+        return None
 
     def club_angle(self, q: Vector) -> float:
         """Absolute angle of the club (grip) from +X: arm + wrist angle (rad)."""

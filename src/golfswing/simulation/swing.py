@@ -35,7 +35,7 @@ from golfswing.errors import (
     TorqueTooWeak,
 )
 from golfswing.models.base import ARM, WRIST, SwingModel, Vector
-from golfswing.simulation.integrate import Event, Segment, Tolerances, integrate_segment
+from golfswing.simulation.integrate import Event, RightHandSide, Segment, Tolerances, integrate_segment
 from golfswing.simulation.result import Phase, SwingEvent, SwingResult
 
 TWO_PI = 2.0 * math.pi
@@ -75,10 +75,9 @@ class _Run:
     breakpoints: list[float] = field(default_factory=list)
 
     # -- equations -------------------------------------------------------
-    def rhs_factory(self, locked: bool, wrist_torque: Callable[[float], float]):
+    def rhs_factory(self, locked: bool, wrist_torque: Callable[[float], float]) -> RightHandSide:
         model, shoulder, n = self.model, self.shoulder, self.n
-        # A model may offer the whole state derivative compiled (same state layout as below).
-        compiled = getattr(model, "state_derivative", None)
+        compiled = model.state_derivative  # same state layout as rhs below
         if compiled is not None:
 
             def compiled_rhs(t: float, y: Vector) -> Vector:
@@ -104,7 +103,9 @@ class _Run:
         n = self.n
         return self.model.accelerations(y[:n], y[n : 2 * n], self.shoulder(t), 0.0, True)[1]
 
-    def criterion_residual(self, locked: bool, wrist_torque: Callable[[float], float]):
+    def criterion_residual(
+        self, locked: bool, wrist_torque: Callable[[float], float]
+    ) -> Callable[[float, Vector], float]:
         model, n, shoulder, criterion = self.model, self.n, self.shoulder, self.criterion
 
         def residual(t: float, y: Vector) -> float:
@@ -305,7 +306,7 @@ class _Run:
                 window.finished = True
             elif window.onset is not None and y[ARM] >= window.onset:
                 self.switch_on(window, t, y)
-        stopper = getattr(self.model, "stopper_angle", None)  # a one-sided wrist stop (rad) or None
+        stopper = self.model.stopper_angle
         held = False  # the wrist came back onto its stopper, which holds it until it would have to pull
         while True:
             wrist_torque = _zero if window is None else window.frozen()
