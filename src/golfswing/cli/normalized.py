@@ -2,8 +2,8 @@
 
 The options below are added to ``simulate``; when the normalized model is
 asked for (by ``--model``, by one of these options, or by a normalized
-parameter file or preset) ``simulate`` hands the whole call to
-:func:`simulate_normalized_command`.
+parameter file or preset) ``simulate`` and ``animate`` build their swing with
+:func:`normalized_swing_from_options`.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from golfswing.params.base import read_toml
 from golfswing.params.normalized import NormalizedParams
 from golfswing.params.presets import preset_path
 from golfswing.simulation.integrate import Tolerances
-from golfswing.simulation.normalized import simulate_normalized
+from golfswing.simulation.normalized import NormalizedSwingResult, simulate_normalized
 
 F = Callable[..., Any]
 MODEL = "normalized"
@@ -105,15 +105,7 @@ def params_from_options(options: dict[str, Any]) -> NormalizedParams:
     return params.replace(**sections)
 
 
-def simulate_normalized_command(options: dict[str, Any], write_outputs: Callable[[Any, dict[str, Any]], None]) -> None:
-    """Run ``simulate`` for the normalized model and write its outputs like any other swing's."""
-    write_outputs(normalized_swing_from_options(options), options)
-    written = [str(p) for p in (options.get("plot_file"), options.get("csv_file")) if p is not None]
-    if written:
-        click.echo(f"wrote {', '.join(written)}", err=True)
-
-
-def normalized_swing_from_options(options: dict[str, Any]) -> Any:
+def normalized_swing_from_options(options: dict[str, Any]) -> NormalizedSwingResult:
     """The normalized swing the ``simulate``-style options describe (also used by ``animate``)."""
     for dest, default in UNUSED.items():
         if options.get(dest) != default:
@@ -133,4 +125,4 @@ def normalized_swing_from_options(options: dict[str, Any]) -> Any:
     )
 
 
-__all__ = ["normalized_options", "simulate_normalized_command", "wants_normalized"]
+__all__ = ["normalized_options", "normalized_swing_from_options", "wants_normalized"]
