@@ -54,7 +54,11 @@ class ParameterSet:
             if name not in data:
                 raise ParameterError(f"{prefix}[{name}]: missing section")
             sections[name] = section_from_mapping(section_type, data[name], section=name, source=source)
-        return cls(**sections)
+        try:
+            return cls(**sections)
+        except ParameterError as exc:
+            # checks across sections (the set's __post_init__) do not know the file
+            raise ParameterError(f"{prefix}{exc}") from None
 
     def to_mapping(self) -> dict[str, Any]:
         """The parameter set as a mapping that :meth:`from_mapping` accepts back."""

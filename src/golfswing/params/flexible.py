@@ -151,15 +151,6 @@ class FlexibleParams(ParameterSet):
             if given and len(given) != m:
                 raise ParameterError(f"[setup] {key}: {len(given)} values for n_modes = {m} (give {m} or none)")
 
-    @classmethod
-    def from_mapping(cls, data, source=None):  # type: ignore[override]
-        try:
-            return super().from_mapping(data, source=source)
-        except ParameterError as exc:
-            text = str(exc)
-            prefix = f"{source}: "
-            raise ParameterError(text if not source or text.startswith(prefix) else prefix + text) from None
-
     def with_changes(self, **changes: dict[str, object]) -> FlexibleParams:
         """A copy with keys changed per section: ``p.with_changes(shaft={"flexural_rigidity_N_m2": 50})``."""
         import dataclasses
