@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 
 @dataclass(frozen=True)
@@ -28,10 +28,12 @@ class EnergySummary:
 
     @property
     def total_work_J(self) -> float:
+        """E = shoulder + wrist + gravity work (J)."""
         return self.shoulder_work_J + self.wrist_work_J + self.gravity_work_J
 
     @property
     def kinetic_J(self) -> float:
+        """Kinetic energy of arm and club at impact (J)."""
         return self.arm_kinetic_J + self.club_kinetic_J
 
     @property
@@ -41,12 +43,13 @@ class EnergySummary:
 
     @property
     def balance_residual_J(self) -> float:
+        """Work minus the kinetic and strain energy gained minus the energy dissipated (J); ~0."""
         gained = self.kinetic_J - self.initial_kinetic_J + self.strain_energy_change_J
         return self.total_work_J - gained - self.dissipated_J
 
     def to_dict(self) -> dict[str, float]:
         """The JSON ``energy`` block."""
-        out = {
+        return {
             "total_work_J": self.total_work_J,
             "shoulder_work_J": self.shoulder_work_J,
             "wrist_work_J": self.wrist_work_J,
@@ -55,8 +58,6 @@ class EnergySummary:
             "club_kinetic_J": self.club_kinetic_J,
             "head_kinetic_horizontal_J": self.head_kinetic_horizontal_J,
             "efficiency": self.efficiency,
+            "dissipated_J": self.dissipated_J,
+            "balance_residual_J": self.balance_residual_J,
         }
-        extra = asdict(self)
-        out["dissipated_J"] = extra["dissipated_J"]
-        out["balance_residual_J"] = self.balance_residual_J
-        return out
