@@ -44,20 +44,18 @@ def render_frames(
     history = result.history
     times = np.linspace(0.0, result.impact.time_s, frames)
     elastic = n > 2
-    all_points = np.vstack([model.link_points(_scaled(result.state_at(float(t))[:n], deflection_scale))
-                            for t in times])  # fmt: skip
-    span = np.vstack([all_points, np.c_[history["head_x"], history["head_y"]]])
+    states = [result.state_at(float(t)) for t in times]
+    drawn = [model.link_points(_scaled(y[:n], deflection_scale)) for y in states]
+    span = np.vstack([*drawn, np.c_[history["head_x"], history["head_y"]]])
     low, high = span.min(axis=0) - 0.15, span.max(axis=0) + 0.15
     dpi = 100
     images = []
-    for t in times:
-        y = result.state_at(float(t))
+    for t, y, pts in zip(times, states, drawn):
         q, qd = y[:n], y[n : 2 * n]
         fig = new_figure(size_px / dpi, size_px / dpi)
         ax = fig.add_subplot(1, 1, 1)
         past = history["time_s"] <= t
         ax.plot(history["head_x"][past], history["head_y"][past], color="tab:orange", lw=1.2)
-        pts = model.link_points(_scaled(q, deflection_scale))
         ax.plot(pts[:2, 0], pts[:2, 1], color="tab:blue", lw=4, solid_capstyle="round")  # arm
         ax.plot(pts[1:, 0], pts[1:, 1], color="0.15", lw=2)  # grip and shaft
         ax.plot(pts[-1, 0], pts[-1, 1], "s", color="0.15", ms=7)  # head
