@@ -51,9 +51,9 @@ class SimulatedRobot:
         self._force_count = 0
         self.log: list[PlantSample] = [plant.sample()]
 
-    def _truth(self) -> SensorTruth:
+    def _truth(self, sample: PlantSample | None = None) -> SensorTruth:
         six, one = self.sensors.suite.six_axis, self.sensors.suite.one_axis
-        return self.plant.sensor_truth(six.mass_kg, one.lever_arm_m)
+        return self.plant.sensor_truth(six.mass_kg, one.lever_arm_m, sample)
 
     def read(self) -> Measurement:
         truth = self._truth()
@@ -71,12 +71,16 @@ class SimulatedRobot:
         averaging = self.sensors.suite.force_averaging
         for k in range(1, self._steps + 1):
             plant.advance(step)
+            logged = k % self._log_every == 0 or k == self._steps
+            if not (averaging or logged):
+                continue
+            sample = plant.sample()  # one per step serves both the force average and the log
             if averaging:
-                truth = self._truth()
+                truth = self._truth(sample)
                 self._force_sum += (*truth.sensor_force_xy_N, truth.stopper_force_N)
                 self._force_count += 1
-            if k % self._log_every == 0 or k == self._steps:
-                self.log.append(plant.sample())
+            if logged:
+                self.log.append(sample)
 
 
 @dataclass

@@ -399,13 +399,13 @@ class RobotPlant:
             fx, fy = fx - dx, fy - dy
         return fx, fy
 
-    def sensor_truth(self, sensor_mass_kg: float, lever_arm_m: float, time_s: float | None = None) -> SensorTruth:
-        """What the robot's sensors see now.
+    def sensor_truth(self, sensor_mass_kg: float, lever_arm_m: float, sample: PlantSample | None = None) -> SensorTruth:
+        """What the robot's sensors see now (``sample``: this instant's :meth:`sample`, if already taken).
 
-        The 6-axis sensor's own mass m_s sits on the wrist axis; the stopper
-        touches the load cell at lever arm b from the wrist joint.
+        The 6-axis sensor's own mass m_s (kg) sits on the wrist axis; the
+        stopper touches the load cell at lever arm b (m) from the wrist joint.
         """
-        s = self.sample()
+        s = self.sample() if sample is None else sample
         alpha = s.q[ARM]
         w1, a1 = s.qd[ARM], s.qdd[ARM]
         L = self.arm_length_m
@@ -414,7 +414,7 @@ class RobotPlant:
         on_club = (-s.force_on_arm_xy_N[0], -s.force_on_arm_xy_N[1])
         through_sensor = (on_club[0] - sensor_mass_kg * awx, on_club[1] - sensor_mass_kg * awy)
         return SensorTruth(
-            time_s=self.t if time_s is None else time_s,
+            time_s=s.time_s,
             arm_angle_rad=float(alpha),
             wrist_angle_rad=float(s.q[WRIST]),
             sensor_force_xy_N=through_sensor,
