@@ -139,10 +139,9 @@ def _history_figure(cases: list[Case], path: Path) -> None:
         h = case.result.history
         model = case.result.model
         assert isinstance(model, FlexibleSwingModel)
-        n = model.n_dof
-        amps = np.column_stack([h[name] for name in model.coordinate_names[2:n]])
-        tip = amps @ model.integrals.t
-        strain = 0.5 * np.einsum("ti,ij,tj->t", amps, model.integrals.K, amps)
+        q = np.column_stack([h[name] for name in model.coordinate_names])
+        tip = np.array([model.tip_deflection(qk) for qk in q])
+        strain = np.array([model.elastic_energy(qk) for qk in q])
         t = h["time_s"]
         axes[0, 0].plot(t, h["head_vx"], label=case.action)
         axes[0, 1].plot(t, 1000 * tip, label=case.action)
@@ -204,7 +203,7 @@ def run(out_dir: Path, progress: bool = False) -> ChapterReport:
         Comparison(
             "order of v_h at impact",
             "positive > neutral > negative",
-            " > ".join(sorted(speed, key=speed.get, reverse=True)),
+            _order_text(speed),
             agrees=_ordered(speed),
         ),
         Comparison(
