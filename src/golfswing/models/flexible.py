@@ -70,8 +70,7 @@ class FlexibleSwingModel(SwingModel):
     def _parameter_vector(self) -> Vector:
         prm, mi = self.params, self.integrals
         arm, grip, shaft, head = prm.arm, prm.grip, prm.shaft, prm.head
-        damping = list(shaft.damping())[: self.n_modes]
-        damping += [damping[-1] if damping else 0.0] * (self.n_modes - len(damping))
+        damping = shaft.damping(self.n_modes)
         values: dict[str, float] = {
             "J1": arm.inertia_about_shoulder_kg_m2,
             "a1": arm.length_m,
@@ -120,10 +119,8 @@ class FlexibleSwingModel(SwingModel):
     def initial_state(self) -> tuple[Vector, Vector]:
         s = self.params.setup
         m = self.n_modes
-        amps = list(s.mode_amplitudes_m) or [0.0] * m
-        rates = list(s.mode_rates_m_s) or [0.0] * m
-        amps = (amps + [0.0] * m)[:m]
-        rates = (rates + [0.0] * m)[:m]
+        amps = (list(s.mode_amplitudes_m) + [0.0] * m)[:m]
+        rates = (list(s.mode_rates_m_s) + [0.0] * m)[:m]
         q0 = np.array([math.radians(s.arm_angle_deg), math.radians(s.wrist_angle_deg), *amps])
         qd0 = np.array([s.arm_rate_rad_s, s.wrist_rate_rad_s, *rates])
         if s.preload_shaft:

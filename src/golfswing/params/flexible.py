@@ -77,12 +77,13 @@ class Shaft:
         """m3 = rho a3 (kg)."""
         return self.mass_per_length_kg_m * self.length_m
 
-    def damping(self) -> tuple[float, ...]:
-        """d_1..d_m (N s/m), the last given value repeated for higher modes."""
+    def damping(self, n_modes: int | None = None) -> tuple[float, ...]:
+        """d_1..d_m (N s/m) for m = ``n_modes`` (default: the shaft's); the last given value repeats upwards."""
+        m = self.n_modes if n_modes is None else n_modes
         given = self.modal_damping_N_s_m
         if not given:
-            return (0.0,) * self.n_modes
-        return tuple(given[min(i, len(given) - 1)] for i in range(self.n_modes))
+            return (0.0,) * m
+        return tuple(given[min(i, len(given) - 1)] for i in range(m))
 
 
 @dataclass(frozen=True)
