@@ -22,7 +22,7 @@ from pathlib import Path
 from golfswing.errors import GolfswingError
 from golfswing.io import atomic_write_text
 from golfswing.reproduction import CHAPTERS, run_chapter
-from golfswing.reproduction.report import CHAPTER_FILE, ChapterReport, Comparison
+from golfswing.reproduction.report import CHAPTER_FILE, ChapterReport, Comparison, format_value
 
 FINGERPRINT_FILE = ".fingerprint"
 ANIMATION_FILE = "animation.gif"
@@ -160,23 +160,18 @@ def reproduce_all(
 
 
 def _cell(value: object) -> str:
-    if isinstance(value, float):
-        return f"{value:.6g}"
-    return html.escape(str(value))
+    return html.escape(format_value(value))
 
 
 def _comparison_rows(report: ChapterReport) -> str:
     rows = []
     for c in report.comparisons:
-        rel = c.relative_difference
         state = {True: "ok", False: "bad", None: "na"}[c.within_tolerance]
-        rel_text = "" if rel is None else f"{100 * rel:+.3f} %"
-        tol = "" if c.tolerance is None else f"±{100 * c.tolerance:g} %"
         verdict = {"ok": "within", "bad": "outside", "na": ""}[state]
         rows.append(
             f'<tr class="{state}"><td>{_cell(c.quantity)}</td><td>{_cell(c.dissertation)}</td>'
-            f"<td>{_cell(c.ours)}</td><td>{_cell(c.unit)}</td><td>{rel_text}</td><td>{tol}</td>"
-            f"<td>{verdict}</td><td>{_cell(c.note)}</td></tr>"
+            f"<td>{_cell(c.ours)}</td><td>{_cell(c.unit)}</td><td>{c.relative_difference_text}</td>"
+            f"<td>{c.tolerance_text}</td><td>{verdict}</td><td>{_cell(c.note)}</td></tr>"
         )
     return "\n".join(rows)
 
@@ -255,7 +250,7 @@ def render_markdown(reports: dict[str, ChapterReport], gifs: dict[str, str], ver
     for key, report in reports.items():
         text = report.markdown()
         text = text.replace("](", f"]({key}/").replace(f"]({key}/http", "](http")
-        text = text.replace("\n# ", "\n## ", 1) if text.startswith("\n# ") else "#" + text
+        text = "#" + text  # the chapter's title one level under this file's
         lines += [text, ""]
         if key in gifs:
             lines += [f"![{key} swing animation]({gifs[key]})", ""]

@@ -49,6 +49,17 @@ class Comparison:
         return (float(self.ours) - float(self.dissertation)) / abs(float(self.dissertation))
 
     @property
+    def relative_difference_text(self) -> str:
+        """The relative difference as a signed percentage, or "" where there is none."""
+        rel = self.relative_difference
+        return "" if rel is None else f"{100 * rel:+.3f} %"
+
+    @property
+    def tolerance_text(self) -> str:
+        """The tolerance as a percentage, or "" where there is none."""
+        return "" if self.tolerance is None else f"±{100 * self.tolerance:g} %"
+
+    @property
     def within_tolerance(self) -> bool | None:
         if self.agrees is not None:
             return self.agrees
@@ -103,14 +114,12 @@ class ChapterReport:
             lines += ["| quantity | dissertation | ours | unit | rel. diff | within tol. | note |"]
             lines += ["| --- | --- | --- | --- | --- | --- | --- |"]
             for c in self.comparisons:
-                rel = c.relative_difference
-                rel_text = "" if rel is None else f"{100 * rel:+.3f} %"
                 ok = {True: "yes", False: "**no**", None: ""}[c.within_tolerance]
                 if c.tolerance is not None:
-                    ok += f" (±{100 * c.tolerance:g} %)"
+                    ok += f" ({c.tolerance_text})"
                 lines.append(
-                    f"| {c.quantity} | {_fmt(c.dissertation)} | {_fmt(c.ours)} | {c.unit} | "
-                    f"{rel_text} | {ok} | {c.note} |"
+                    f"| {c.quantity} | {format_value(c.dissertation)} | {format_value(c.ours)} | {c.unit} | "
+                    f"{c.relative_difference_text} | {ok} | {c.note} |"
                 )
             lines.append("")
         if self.figures:
@@ -177,7 +186,8 @@ def _plain(value: object) -> object:
     return item() if callable(item) else str(value)
 
 
-def _fmt(value: object) -> str:
+def format_value(value: object) -> str:
+    """A table cell: floats to 6 significant digits, anything else as text."""
     if isinstance(value, float):
         return f"{value:.6g}"
     return str(value)
@@ -187,6 +197,6 @@ def _markdown_table(table: pd.DataFrame, max_rows: int = 60) -> str:
     shown = table.head(max_rows)
     header = "| " + " | ".join(str(c) for c in shown.columns) + " |"
     rule = "| " + " | ".join("---" for _ in shown.columns) + " |"
-    body = ["| " + " | ".join(_fmt(v) for v in row) + " |" for row in shown.itertuples(index=False)]
+    body = ["| " + " | ".join(format_value(v) for v in row) + " |" for row in shown.itertuples(index=False)]
     more = [f"\n({len(table) - max_rows} more rows in the CSV)"] if len(table) > max_rows else []
     return "\n".join([header, rule, *body, *more])
