@@ -154,10 +154,10 @@ def table_2_2(res: SweepResult, torque: float = TABLE_T) -> pd.DataFrame:
 
 def table_2_3(res: SweepResult, torque: float = TABLE_T) -> pd.DataFrame:
     rows = []
-    for key, (label, column) in ENERGY_ROWS.items():
+    for key, (label, _) in ENERGY_ROWS.items():
         row: dict[str, object] = {"quantity": label}
+        column = ENERGY_DIFF_COLUMNS[key]
         for action in ACTIONS:
-            column = ENERGY_DIFF_COLUMNS[key]
             row[f"{action}_J"] = criteria_difference(res, action, None if action == "NW" else torque, column)
             row[f"{action}_dissertation_J"] = TABLE_2_3[action][key]
         rows.append(row)
@@ -676,15 +676,14 @@ def run(
             for n, v in lumped_values(params).items()
         ]
     )
-    for name, _ in original.iterrows():
-        row = original.loc[name]
+    for row in original.itertuples():
         _num(
             report,
-            f"Table 2-4 original {row['parameter']}",
-            row["dissertation"],
-            row["ours"],
-            row["unit"],
-            0.00006 * max(1, abs(row["dissertation"])),
+            f"Table 2-4 original {row.parameter}",
+            row.dissertation,
+            row.ours,
+            row.unit,
+            0.00006 * max(1, abs(row.dissertation)),
         )
     table_2_4 = sens.pivot(index="variant", columns="action", values=["speed_difference_m_s", "ball_difference_mm"])
     table_2_4.columns = [f"{a}_{v}" for v, a in table_2_4.columns]
