@@ -19,7 +19,7 @@ import pandas as pd
 
 from golfswing.reproduction.report import ChapterReport, Comparison, Figure
 from golfswing.robot.controller import CHAPTER5_SHOULDER_TORQUE
-from golfswing.robot.experiments import Emulation, RobotConfig, emulate
+from golfswing.robot.experiments import Emulation, RobotConfig, emulate, peak_rates
 from golfswing.robot.golfers import GOLFERS, simulate_golfer
 from golfswing.robot.plant import HeadDrag
 from golfswing.robot.plots import plot_comparison_grid
@@ -46,9 +46,7 @@ def golfer_table(swings: dict[str, SwingResult]) -> pd.DataFrame:
                 "golfer": name,
                 "arm_mass_kg": GOLFERS[name].arm_mass_kg,
                 "arm_inertia_kg_m2": swing.model.params.arm.inertia_about_shoulder_kg_m2,
-                "peak_arm_rate_rad_s": float(np.max(h["arm_rate"])),
-                "peak_club_rate_rad_s": float(np.max(h["wrist_rate"])),
-                "peak_club_absolute_rate_rad_s": float(np.max(h["arm_rate"] + h["wrist_rate"])),
+                **{f"peak_{key}": value for key, value in peak_rates(h["arm_rate"], h["wrist_rate"]).items()},
                 "release_time_s": swing.release.time_s if swing.release else float("nan"),
                 "impact_time_s": imp.time_s,
                 "impact_arm_angle_deg": imp.arm_angle_deg,

@@ -197,7 +197,7 @@ class Emulation:
     @cached_property
     def golfer_peaks(self) -> dict[str, float]:
         """The golfer's peak rates over the swing: alpha', beta' and the club's absolute alpha' + beta' (rad/s)."""
-        return _peaks(self.golfer_swing.history["arm_rate"], self.golfer_swing.history["wrist_rate"])
+        return peak_rates(self.golfer_swing.history["arm_rate"], self.golfer_swing.history["wrist_rate"])
 
     @cached_property
     def robot_peaks(self) -> dict[str, float]:
@@ -205,7 +205,7 @@ class Emulation:
         h = self._histories
         end = self.robot.impact_time_s if self.robot.impact_time_s is not None else math.inf
         keep = h["time_s"] <= end + 1e-12
-        return _peaks(h["robot_alpha_rate"][keep], h["robot_beta_rate"][keep])
+        return peak_rates(h["robot_alpha_rate"][keep], h["robot_beta_rate"][keep])
 
     # -- summaries -----------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
@@ -279,7 +279,8 @@ class Emulation:
         return plot_emulation(self, path)
 
 
-def _peaks(arm_rate: np.ndarray, wrist_rate: np.ndarray) -> dict[str, float]:
+def peak_rates(arm_rate: np.ndarray, wrist_rate: np.ndarray) -> dict[str, float]:
+    """Peaks of alpha', beta' and the club's absolute rate alpha' + beta' over a history (rad/s, NaN ignored)."""
     return {
         "arm_rate_rad_s": float(np.nanmax(arm_rate)),
         "club_rate_rad_s": float(np.nanmax(wrist_rate)),
