@@ -88,9 +88,10 @@ class NormalizedSwingResult(SwingResult):
         out["normalized"] = self.normalized_block()
         return out
 
-    def summary(self) -> str:
+    def summary_rows(self) -> list[tuple[str, str, str]]:
         b = self.normalized_block()
-        rows = [
+        return [
+            *super().summary_rows(),
             ("k1 = a2/a1, k2 = m2/m1", f"{b['k1']:.6g}, {b['k2']:.6g}", ""),
             ("k = G2/G1", f"{b['k']:.6g}", ""),
             ("G = G1/(m1 a1^2)", f"{b['G']:.6g}", "1/s^2"),
@@ -100,10 +101,6 @@ class NormalizedSwingResult(SwingResult):
             ("club position", f"{b['club_position_deg']:.4f}", "deg"),
             ("solved in", f"{b['solved_in']} units", ""),
         ]
-        base = super().summary()
-        first = base.splitlines()[0]
-        width = max(len(first) - len(first[len("model") :].lstrip()) - 2, *(len(r[0]) for r in rows))
-        return base + "\n" + "\n".join(f"{label:<{width}}  {value} {unit}".rstrip() for label, value, unit in rows)
 
 
 def describe_wrist(params: NormalizedParams) -> dict[str, object]:

@@ -240,8 +240,8 @@ class SwingResult:
         out.update(self.model.impact_extras(self.impact_state, self.initial_state))
         return out
 
-    def summary(self) -> str:
-        """A readable table of the impact, release and energy."""
+    def summary_rows(self) -> list[tuple[str, str, str]]:
+        """The (label, value, unit) rows of :meth:`summary`; subclasses append their own."""
         d = self.to_dict()
         rows = [
             ("model", d["model"], ""),
@@ -278,6 +278,11 @@ class SwingResult:
         for block, values in self.model.impact_extras(self.impact_state, self.initial_state).items():
             for key, value in values.items():
                 rows.append((f"{block}: {key}", f"{value:.6g}" if isinstance(value, float) else str(value), ""))
+        return rows
+
+    def summary(self) -> str:
+        """A readable table of the impact, release and energy."""
+        rows = self.summary_rows()
         width = max(len(r[0]) for r in rows)
         return "\n".join(f"{label:<{width}}  {value} {unit}".rstrip() for label, value, unit in rows)
 
