@@ -197,7 +197,7 @@ class SweepResult:
         return int(self.grid[keys].drop_duplicates().shape[0])
 
     def optimum(self, action: str, criterion: str = "maximum", wrist_torque_Nm: float | None = None) -> pd.Series:
-        """The optimum row of one action (NW has no torque)."""
+        """The optimum row of one action at wrist torque T (N m); NW has no torque, so T is ignored for it."""
         frame = self.optima[(self.optima["action"] == action) & (self.optima["criterion"] == criterion)]
         if action != "NW":
             frame = frame[np.isclose(frame["wrist_torque_Nm"], float(wrist_torque_Nm or 0.0))]

@@ -144,7 +144,7 @@ def table_2_2(res: SweepResult, torque: float = TABLE_T) -> pd.DataFrame:
     for key, (label, column) in ENERGY_ROWS.items():
         row: dict[str, object] = {"quantity": label}
         for action in ACTIONS:
-            best = res.optimum(action, "maximum", None if action == "NW" else torque)
+            best = res.optimum(action, "maximum", torque)
             row[f"{action}_J"] = float(best[column])
             row[f"{action}_pct_total"] = 100.0 * float(best[column]) / float(best["total_work_J"])
             row[f"{action}_dissertation_J"] = TABLE_2_2[action][key]
@@ -158,7 +158,7 @@ def table_2_3(res: SweepResult, torque: float = TABLE_T) -> pd.DataFrame:
         row: dict[str, object] = {"quantity": label}
         column = ENERGY_DIFF_COLUMNS[key]
         for action in ACTIONS:
-            row[f"{action}_J"] = criteria_difference(res, action, None if action == "NW" else torque, column)
+            row[f"{action}_J"] = criteria_difference(res, action, torque, column)
             row[f"{action}_dissertation_J"] = TABLE_2_3[action][key]
         rows.append(row)
     return pd.DataFrame(rows)
@@ -208,10 +208,9 @@ def sensitivity_table(
             else Chapter2Sweep(varied).run(torques=[TABLE_T], progress=progress, label=label)
         )
         for action in ACTIONS:
-            torque = None if action == "NW" else TABLE_T
-            best_max = res.optimum(action, "maximum", torque)
-            best_vert = res.optimum(action, "vertical", torque)
-            orig = base.optimum(action, "maximum", torque)
+            best_max = res.optimum(action, "maximum", TABLE_T)
+            best_vert = res.optimum(action, "vertical", TABLE_T)
+            orig = base.optimum(action, "maximum", TABLE_T)
             rows.append(
                 {
                     "variant": label,
@@ -238,13 +237,12 @@ def convergence_table(
         runs[tol] = Chapter2Sweep(params, rtol=tol, atol=tol).run(torques=[TABLE_T])
     rows = []
     for action in ACTIONS:
-        torque = None if action == "NW" else TABLE_T
-        best = base.optimum(action, "maximum", torque)
+        best = base.optimum(action, "maximum", TABLE_T)
         reference = simulate_swing(
             base.model, wrist_action_of(best), base.shoulder, "maximum", Tolerances(1e-12, 1e-12)
         ).head_speed
         for tol in sorted(runs, reverse=True):
-            row = runs[tol].optimum(action, "maximum", torque)
+            row = runs[tol].optimum(action, "maximum", TABLE_T)
             rows.append(
                 {
                     "action": action,
@@ -529,7 +527,7 @@ def compare(
                 accepted = tol if tol is not None else max(ENERGY_TOL_REL * abs(value), ENERGY_TOL_J)
                 note = ENERGY_NOTES.get((name, action, key), "")
                 _num(report, f"{name}: {row['quantity']}, {action}", value, row[f"{action}_J"], "J", accepted, note)
-    eta = {a: float(res.optimum(a, "maximum", None if a == "NW" else TABLE_T)["efficiency"]) for a in ACTIONS}
+    eta = {a: float(res.optimum(a, "maximum", TABLE_T)["efficiency"]) for a in ACTIONS}
     ok = all(eta[a] > eta["NW"] for a in ("PW", "AW", "PAW"))
     _finding(
         report,
@@ -620,11 +618,9 @@ def compare(
         )
 
     # Ramp torque patterns
-    ramp_diff = max(
-        abs(criteria_difference(ramp, a, None if a == "NW" else TABLE_T, "head_speed_m_s")) for a in ACTIONS
-    )
+    ramp_diff = max(abs(criteria_difference(ramp, a, TABLE_T, "head_speed_m_s")) for a in ACTIONS)
     _num(report, "Ramp patterns: largest v_h difference between criteria", 0.0277, ramp_diff, "m/s", 0.001)
-    speeds = {a: float(ramp.optimum(a, "maximum", None if a == "NW" else TABLE_T)["head_speed_m_s"]) for a in ACTIONS}
+    speeds = {a: float(ramp.optimum(a, "maximum", TABLE_T)["head_speed_m_s"]) for a in ACTIONS}
     _finding(
         report,
         "Ramp patterns: PAW gives the highest v_h",
