@@ -134,7 +134,6 @@ def run_closed_loop(
         if command.stopped and stopped_at is None:
             stopped_at = elapsed
             log.stop_reason = command.stop_reason
-        if stopped_at is not None and elapsed >= stopped_at + follow_through_s - 0.5 * period:
-            io.write(command)
-            return log
         io.write(command)
+        if stopped_at is not None and elapsed >= stopped_at + follow_through_s - 0.5 * period:
+            return log
