@@ -22,6 +22,7 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 from golfswing import load_preset, simulate
+from golfswing.actuation.profiles import parse_torque_spec
 from golfswing.models.derivation.lagrangian import derive, parameter_names
 from golfswing.models.flexible import FlexibleSwingModel
 from golfswing.params.flexible import FlexibleParams
@@ -45,8 +46,6 @@ class Baseline:
         self.head = sp.lambdify(head_args, sp.Matrix(d.head), "numpy")
         self.n = model.n_dof
         self.q0, self.qd0 = model.initial_state()
-        from golfswing.actuation.profiles import parse_torque_spec
-
         self.shoulder = parse_torque_spec(params.setup.shoulder_torque)
         self.criterion = criterion
 
