@@ -10,7 +10,7 @@ those direct solves.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -127,7 +127,10 @@ def sweep_group(kind: str, grid: Sequence[float], progress: bool) -> tuple[pd.Da
     return pd.DataFrame(rows), worst
 
 
-def sweep_simple(label: str, values: Sequence[float], build, column: str, progress: bool) -> pd.DataFrame:
+def sweep_simple(
+    label: str, values: Sequence[float], build: Callable[[float], NormalizedParams], column: str, progress: bool
+) -> pd.DataFrame:
+    """The golfer ``build(value)`` solved directly for every value, tabulated under ``column``."""
     rows = []
     for value in _progress(values, progress, label):
         rows.append(row(label, solve(build(value)), **{column: value}))
