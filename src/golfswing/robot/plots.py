@@ -47,7 +47,8 @@ def plot_emulation(run: Emulation, path: str | None = None) -> Figure:
     axes[2, 0].legend(fontsize=8)
     axes[2, 0].grid(alpha=0.3)
     axes[2, 1].plot(t, frame["motor_torque"], color="k", lw=1.0, label="motor torque")
-    axes[2, 1].plot(t, frame["reaction_force"] * 0.3, color="tab:purple", lw=1.0, label="F L1 (club on arm)")
+    arm_length_m = run.golfer_swing.model.params.arm.length_m  # L1, the same for the robot and the golfer
+    axes[2, 1].plot(t, frame["reaction_force"] * arm_length_m, color="tab:purple", lw=1.0, label="F L1 (club on arm)")
     axes[2, 1].plot(t, frame["reaction_torque"], color="tab:orange", lw=1.0, label="N (club on arm)")
     axes[2, 1].set_ylabel("torque (N m)")
     axes[2, 1].legend(fontsize=8)
