@@ -46,6 +46,9 @@ class Grip:
     inertia_about_com_kg_m2: float = quantity("J2, moment of inertia of the grip about its centre", bound="nonnegative")
     length_m: float = quantity("a2, wrist to the clamped end of the shaft", bound="nonnegative")
 
+    def __post_init__(self) -> None:
+        validate_section(self, "grip")
+
 
 @dataclass(frozen=True)
 class Shaft:
@@ -94,6 +97,9 @@ class Head:
     inertia_kg_m2: float = quantity("J_R, moment of inertia of the head about its centre", bound="nonnegative")
     radius_m: float = quantity("R, shaft tip to the head's centre", bound="nonnegative")
 
+    def __post_init__(self) -> None:
+        validate_section(self, "head")
+
 
 @dataclass(frozen=True)
 class FlexibleWrist:
@@ -101,6 +107,9 @@ class FlexibleWrist:
 
     viscosity_N_m_s_rad: float = quantity("c, viscous wrist damping, tau_f = c beta' (eq 5-1)", bound="nonnegative")
     stopper: bool = flag("stopper at the initial wrist angle: beta cannot cock further", default=True)
+
+    def __post_init__(self) -> None:
+        validate_section(self, "wrist")
 
 
 @dataclass(frozen=True)
