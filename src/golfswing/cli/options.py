@@ -19,7 +19,9 @@ from golfswing.params.base import ParameterSet
 F = Callable[..., Any]
 
 
-def _compose(*decorators: F) -> F:
+def compose(*decorators: F) -> F:
+    """One decorator applying ``decorators`` in the order written (the first is outermost)."""
+
     def apply(function: F) -> F:
         for decorator in reversed(decorators):
             function = decorator(function)
@@ -30,7 +32,7 @@ def _compose(*decorators: F) -> F:
 
 def params_options(function: F) -> F:
     """--preset NAME / --params FILE."""
-    return _compose(
+    return compose(
         click.option("--preset", metavar="NAME", help="Shipped preset (see `golfswing presets`)."),
         click.option(
             "--params",
@@ -52,7 +54,7 @@ def load_params_option(preset: str | None, params_file: Path | None, default: st
 
 def wrist_options(function: F) -> F:
     """--wrist and its angles and torque."""
-    return _compose(
+    return compose(
         click.option(
             "--wrist",
             type=click.Choice(["NW", "PW", "AW", "PAW"], case_sensitive=False),
@@ -93,7 +95,7 @@ def wrist_from_options(options: dict[str, Any]) -> WristAction:
 
 def shoulder_options(function: F) -> F:
     """--shoulder-torque SPEC / --shoulder-torque-csv FILE."""
-    return _compose(
+    return compose(
         click.option(
             "--shoulder-torque",
             metavar="SPEC",
@@ -121,7 +123,7 @@ def shoulder_from_options(options: dict[str, Any]) -> TorqueProfile | None:
 
 def output_options(function: F) -> F:
     """--json, --plot FILE, --csv FILE."""
-    return _compose(
+    return compose(
         click.option("--json", "as_json", is_flag=True, help="Print the summary as JSON."),
         click.option(
             "--plot", "plot_file", type=click.Path(path_type=Path), metavar="FILE.png", help="Write the swing figure."

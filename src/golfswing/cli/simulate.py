@@ -13,6 +13,7 @@ from golfswing.analysis.criteria import CRITERIA
 from golfswing.api import simulate as simulate_api
 from golfswing.cli.normalized import normalized_options, normalized_swing_from_options, wants_normalized
 from golfswing.cli.options import (
+    compose,
     dumps,
     load_params_option,
     output_options,
@@ -45,43 +46,39 @@ def write_outputs(result: SwingResult, options: dict[str, Any]) -> None:
 
 def swing_options(function: Callable[..., Any]) -> Callable[..., Any]:
     """Every option that describes one swing (shared by ``simulate`` and ``animate``)."""
-    for decorator in reversed(
-        [
-            params_options,
-            click.option(
-                "--model",
-                type=click.Choice(sorted(MODEL_TYPES)),
-                default=None,
-                help="Model family; default: the one the parameters are for.",
-            ),
-            wrist_options,
-            shoulder_options,
-            click.option(
-                "--torques-csv",
-                type=click.Path(path_type=Path),
-                metavar="FILE",
-                help="Measured torques: CSV with time_s, shoulder_torque_Nm, wrist_torque_Nm "
-                "(the wrist torque acts once the wrist is released).",
-            ),
-            normalized_options,
-            click.option(
-                "--criterion",
-                type=click.Choice(list(CRITERIA)),
-                default="maximum",
-                show_default=True,
-                help="Impact criterion.",
-            ),
-            click.option(
-                "--rtol",
-                type=float,
-                default=Tolerances().rtol,
-                show_default=True,
-                help="Integrator relative tolerance.",
-            ),
-        ]
-    ):
-        function = decorator(function)
-    return function
+    return compose(
+        params_options,
+        click.option(
+            "--model",
+            type=click.Choice(sorted(MODEL_TYPES)),
+            default=None,
+            help="Model family; default: the one the parameters are for.",
+        ),
+        wrist_options,
+        shoulder_options,
+        click.option(
+            "--torques-csv",
+            type=click.Path(path_type=Path),
+            metavar="FILE",
+            help="Measured torques: CSV with time_s, shoulder_torque_Nm, wrist_torque_Nm "
+            "(the wrist torque acts once the wrist is released).",
+        ),
+        normalized_options,
+        click.option(
+            "--criterion",
+            type=click.Choice(list(CRITERIA)),
+            default="maximum",
+            show_default=True,
+            help="Impact criterion.",
+        ),
+        click.option(
+            "--rtol",
+            type=float,
+            default=Tolerances().rtol,
+            show_default=True,
+            help="Integrator relative tolerance.",
+        ),
+    )(function)
 
 
 def swing_from_options(options: dict[str, Any]) -> SwingResult:
