@@ -653,17 +653,34 @@ class FastRigidSwing:
     def arm_limit(self) -> float:
         return float(self.y_start[0] + 2.0 * math.pi)
 
-    def drive(self, wrist_Nm: float = 0.0, slope_Nm_s: float = 0.0, on_since_s: float = 0.0) -> NDArray[np.float64]:
-        return np.array([self.shoulder_peak_Nm, self.shoulder_rise_s, wrist_Nm, slope_Nm_s, on_since_s])
+    def drives(
+        self,
+        wrist_Nm: NDArray[np.float64] | float = 0.0,
+        slope_Nm_s: float = 0.0,
+        on_since_s: NDArray[np.float64] | float = 0.0,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Kernel drive rows (n, 5) and torque breakpoints (n, 2), one row per switch-on time ``on_since_s`` (s).
 
-    def breakpoints(self, wrist_Nm: float = 0.0, slope_Nm_s: float = 0.0, on_since_s: float = 0.0) -> NDArray:
-        """Instants where a torque has a kink: end of the shoulder ramp, end of the wrist ramp."""
-        points = [math.inf, math.inf]
+        The wrist torque ``wrist_Nm`` (N m, 0 = off) rises from each switch-on
+        at ``slope_Nm_s`` (N m/s, 0 = a step).  The breakpoints (s) are where a
+        torque has a kink: the end of the shoulder ramp and of the wrist ramp
+        (inf where there is none).
+        """
+        on = np.atleast_1d(np.asarray(on_since_s, dtype=np.float64))
+        torque = np.broadcast_to(np.asarray(wrist_Nm, dtype=np.float64), on.shape)
+        drives = np.empty((len(on), N_DRIVE))
+        drives[:, D_SHOULDER] = self.shoulder_peak_Nm
+        drives[:, D_SHOULDER_RISE] = self.shoulder_rise_s
+        drives[:, D_WRIST] = torque
+        drives[:, D_WRIST_SLOPE] = slope_Nm_s
+        drives[:, D_WRIST_ON] = on
+        breaks = np.full((len(on), 2), np.inf)
         if self.shoulder_rise_s > 0:
-            points[0] = self.shoulder_rise_s
-        if slope_Nm_s > 0 and wrist_Nm != 0:
-            points[1] = on_since_s + abs(wrist_Nm) / slope_Nm_s
-        return np.array(points)
+            breaks[:, 0] = self.shoulder_rise_s
+        if slope_Nm_s > 0:
+            ramped = torque != 0
+            breaks[ramped, 1] = on[ramped] + np.abs(torque[ramped]) / slope_Nm_s
+        return drives, breaks
 
     def locked(self, levels: NDArray[np.float64]) -> LockedRun:
         """Integrate the locked phase from the initial state, recording every whole degree.
@@ -678,15 +695,16 @@ class FastRigidSwing:
         rec_t, rec_y, rec_h = _empty_records()
         imp_t, imp_y = np.empty(2), np.empty((2, N_STATE))
         first = math.floor(math.degrees(self.y_start[0])) + 1
+        drives, breaks = self.drives()
         outcome, t_end, _ = _run(
             self.coef,
-            self.drive(),
+            drives[0],
             True,
             0.0,
             self.y_start,
             0.0,
             self.t_max,
-            self.breakpoints(),
+            breaks[0],
             np.zeros(2, dtype=np.bool_),
             levels,
             level_t,
@@ -718,15 +736,16 @@ class FastRigidSwing:
         rec_t, rec_y, rec_h = _empty_records()
         imp_t, imp_y = np.empty(2), np.empty((2, N_STATE))
         record = record_from_deg is not None
+        drives, breaks = self.drives(wrist_Nm, slope_Nm_s, t0)
         outcome, _, _ = _run(
             self.coef,
-            self.drive(wrist_Nm, slope_Nm_s, t0),
+            drives[0],
             False,
             float(t0),
             np.asarray(y0, dtype=np.float64),
             float(h0),
             self.t_max,
-            self.breakpoints(wrist_Nm, slope_Nm_s, t0),
+            breaks[0],
             np.array(need, dtype=np.bool_),
             np.empty(0),
             np.empty(0),
@@ -759,19 +778,7 @@ class FastRigidSwing:
         torque (``slope_Nm_s``, N m/s) starts rising at each run's own start time.
         """
         n = len(t0s)
-        torque = np.broadcast_to(np.asarray(wrist_Nm, dtype=np.float64), (n,))
-        drives = np.empty((n, N_DRIVE))
-        drives[:, D_SHOULDER] = self.shoulder_peak_Nm
-        drives[:, D_SHOULDER_RISE] = self.shoulder_rise_s
-        drives[:, D_WRIST] = torque
-        drives[:, D_WRIST_SLOPE] = slope_Nm_s
-        drives[:, D_WRIST_ON] = t0s
-        breaks = np.full((n, 2), np.inf)
-        if self.shoulder_rise_s > 0:
-            breaks[:, 0] = self.shoulder_rise_s
-        if slope_Nm_s > 0:
-            with np.errstate(divide="ignore"):
-                breaks[:, 1] = np.where(torque != 0, t0s + np.abs(torque) / slope_Nm_s, np.inf)
+        drives, breaks = self.drives(wrist_Nm, slope_Nm_s, t0s)
         out_t = np.empty((n, 2))
         out_y = np.empty((n, 2, N_STATE))
         outcome = np.empty(n, dtype=np.int64)
