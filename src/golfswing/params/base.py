@@ -87,6 +87,11 @@ class ParameterSet:
         """A copy with whole sections replaced."""
         return dataclasses.replace(self, **sections)  # type: ignore[type-var]
 
+    def with_changes(self: P, **changes: Mapping[str, Any]) -> P:
+        """A copy with keys changed per section: ``p.with_changes(shaft={"flexural_rigidity_N_m2": 50})``."""
+        sections = {name: dataclasses.replace(getattr(self, name), **values) for name, values in changes.items()}
+        return self.replace(**sections)
+
 
 def _inline(key: str, value: Any) -> str:
     """``key = value`` on one line (tomli_w spreads arrays over several)."""

@@ -160,10 +160,3 @@ class FlexibleParams(ParameterSet):
             given = getattr(self.setup, key)
             if given and len(given) != m:
                 raise ParameterError(f"[setup] {key}: {len(given)} values for n_modes = {m} (give {m} or none)")
-
-    def with_changes(self, **changes: dict[str, object]) -> FlexibleParams:
-        """A copy with keys changed per section: ``p.with_changes(shaft={"flexural_rigidity_N_m2": 50})``."""
-        import dataclasses
-
-        sections = {name: dataclasses.replace(getattr(self, name), **values) for name, values in changes.items()}
-        return dataclasses.replace(self, **sections)
