@@ -350,28 +350,26 @@ class Chapter2Sweep:
             if np.isfinite(run.impact_t[c]):
                 rows.add("NW", 0.0, c, run.impact_t[c], run.impact_y[c], self.natural_release_deg, np.nan, np.nan, 0.0)
 
-    def sweep_pw(self, torque: float, rows: _Rows) -> int:
-        count = 0
+    def sweep_pw(self, torque: float, rows: _Rows) -> None:
+        """PW at torque limit T (N m): every release of eq 2-10."""
         for r in self.releases(torque):
             run = self.pw_run(r)
             holding = self._holding_at(r)
-            count += 1
             for c in (MAXIMUM, VERTICAL):
                 if np.isfinite(run.impact_t[c]):
                     rows.add("PW", torque, c, run.impact_t[c], run.impact_y[c], r, np.nan, np.nan, holding)
-        return count
 
     def onsets(self) -> list[int]:
         """AW onset grid (eq 2-11): below the later of the two NW impacts."""
         nw = self.nw_run()
         return _degrees_below(self.first_grid_deg, float(np.nanmax(nw.impact_y[:, 0])))
 
-    def sweep_aw_onset(self, torque: float, onset: int, rows: _Rows) -> int:
+    def sweep_aw_onset(self, torque: float, onset: int, rows: _Rows) -> None:
         """AW with one onset: until impact, and every termination (eq 2-12)."""
         nw = self.nw_run()
         need = self._need(nw, onset)[0]
         if not need.any():
-            return 0
+            return
         slope = self.slope or 0.0
         on = self.fast.free(
             nw.record_t[onset], nw.record_y[onset], nw.record_h[onset], torque, slope, tuple(need), onset + 1
@@ -383,16 +381,15 @@ class Chapter2Sweep:
         last = max(reached, default=0.0)
         terms = np.array(_degrees_below(onset + 1, last), dtype=int)
         if len(terms) == 0:
-            return 1
+            return
         need_t = self._need(on, terms) & need[None, :]
         # the torque is off from each termination on
         t_out, y_out, _ = self.fast.branches(on.record_t[terms], on.record_y[terms], on.record_h[terms], 0.0, need_t)
         for c in (MAXIMUM, VERTICAL):
             ok = need_t[:, c] & np.isfinite(t_out[:, c])
             rows.add("AW", torque, c, t_out[ok, c], y_out[ok, c], np.nan, onset, terms[ok], 0.0)
-        return 1 + len(terms)
 
-    def sweep_paw_release(self, torque: float, release: int, rows: _Rows) -> int:
+    def sweep_paw_release(self, torque: float, release: int, rows: _Rows) -> None:
         """PAW with one release: +T from every onset theta1^r + p4 until impact (eqs 2-13, 2-14)."""
         pw = self.pw_run(release)
         locked = self.locked_run()
@@ -400,7 +397,7 @@ class Chapter2Sweep:
         last = max((float(pw.impact_y[c, 0]) for c in (MAXIMUM, VERTICAL) if np.isfinite(pw.impact_t[c])), default=0.0)
         onsets = np.array(_degrees_below(release, last), dtype=int)
         if len(onsets) == 0:
-            return 0
+            return
         t0 = pw.record_t[onsets].copy()
         y0 = pw.record_y[onsets].copy()
         h0 = pw.record_h[onsets].copy()
@@ -411,7 +408,6 @@ class Chapter2Sweep:
         for c in (MAXIMUM, VERTICAL):
             ok = need[:, c] & np.isfinite(t_out[:, c])
             rows.add("PAW", torque, c, t_out[ok, c], y_out[ok, c], release, onsets[ok], np.nan, holding)
-        return len(onsets)
 
     def run(
         self,
