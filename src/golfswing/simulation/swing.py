@@ -69,10 +69,13 @@ class _Run:
     criterion: Criterion
     tolerances: Tolerances
     t_max: float
-    n: int = 0
+    n: int = field(init=False)  # degrees of freedom: q and q' are y[:n] and y[n : 2 n]
     segments: list[Phase] = field(default_factory=list)
     events: list[SwingEvent] = field(default_factory=list)
     breakpoints: list[float] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.n = self.model.n_dof
 
     # -- equations -------------------------------------------------------
     def rhs_factory(self, locked: bool, wrist_torque: Callable[[float], float]) -> RightHandSide:
@@ -172,7 +175,6 @@ class _Run:
     # -- the swing -------------------------------------------------------
     def run(self) -> SwingResult:
         model = self.model
-        self.n = model.n_dof
         q0, qd0 = model.initial_state()
         self.q0_arm = float(q0[ARM])
         y0 = np.concatenate([q0, qd0, np.zeros(3)])
@@ -398,7 +400,6 @@ def simulate_free(
         shoulder = parse_torque_spec(repr(float(shoulder)))
     wrist_fn = (lambda t, v=float(wrist_torque): v) if isinstance(wrist_torque, (int, float)) else wrist_torque
     run = _Run(model, NaturalRelease(), shoulder, get_criterion("maximum"), tolerances, duration_s)
-    run.n = model.n_dof
     q0, qd0 = model.initial_state()
     y0 = np.concatenate([q0, qd0, np.zeros(3)])
     return integrate_segment(run.rhs_factory(False, wrist_fn), 0.0, y0, duration_s, [], tolerances)
