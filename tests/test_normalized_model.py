@@ -51,7 +51,9 @@ def test_both_models_are_eqs_4_1_and_4_3(m1, a1, k1, k2, g1, th1, th2, w1, w2):
     # velocity terms of eqs 4-1, 4-2 moved to the right-hand side
     s = math.sin(th2) * m2_a1_a2(p)
     expected_f = np.array([5 / 3 * s * w1 * w2 + 5 / 6 * s * w2**2, -5 / 6 * s * w1**2])
-    assert np.allclose(physical.forces(q, qd), expected_f, rtol=1e-12, atol=1e-12 * np.abs(expected_f).max())
+    # round-off is relative to the terms' size before the sin(th2) factor, which may be subnormal
+    force_scale = m2_a1_a2(p) * max(w1 * w1, w2 * w2, abs(w1 * w2))
+    assert np.allclose(physical.forces(q, qd), expected_f, rtol=1e-12, atol=1e-15 * force_scale)
     # scaled forces at rates d theta/dp = theta' / sqrt(G) are the SI ones over m1 a1^2 G = G1
     root_g = math.sqrt(p.G)
     assert np.allclose(scaled.forces(q, qd / root_g), expected_f / g1, rtol=1e-10, atol=1e-12)
