@@ -172,8 +172,7 @@ def activation_table(res: SweepResult, torque: float = TABLE_T) -> pd.DataFrame:
     for action in ("AW", "PAW"):
         sub = grid[grid["action"] == action]
         parts[f"{action}_head_speed_m_s"] = sub.groupby("onset_deg")["head_speed_m_s"].max()
-    table = pd.DataFrame(parts).reset_index().rename(columns={"index": "onset_deg"})
-    return table
+    return pd.DataFrame(parts).reset_index()  # the groupby keeps the index name onset_deg
 
 
 def optima_frame(res: SweepResult) -> pd.DataFrame:
