@@ -13,14 +13,13 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from PIL import Image
 
 from golfswing.errors import GolfswingError
 from golfswing.io import atomic_write
-from golfswing.visualisation.style import new_figure
 
 if TYPE_CHECKING:
+    from PIL import Image
+
     from golfswing.simulation.result import SwingResult
 
 DEFAULT_DEFLECTION_SCALE = 10.0
@@ -38,6 +37,12 @@ def render_frames(
     size_px: int = 480,
 ) -> list[Image.Image]:
     """Pictures of the swing at ``frames`` instants evenly spaced from start to impact."""
+    # loaded here, not at import: the CLI imports this module at start-up for DEFAULT_DEFLECTION_SCALE
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image
+
+    from golfswing.visualisation.style import new_figure
+
     if frames < 2:
         raise GolfswingError(f"frames: need at least 2, got {frames}")
     model, n = result.model, result.model.n_dof
