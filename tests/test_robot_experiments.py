@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import numpy as np
 import pandas as pd
 import pytest
 
+from golfswing import load_preset
 from golfswing.robot.experiments import emulate
 from golfswing.robot.golfers import GOLFERS, VirtualGolfer, golfer_params, simulate_golfer
 
@@ -126,3 +128,17 @@ def test_cli_robot_bad_input_is_one_line(cli, tmp_path):
         assert done.code == 2
         assert done.stderr.count("\n") == 1 and "Traceback" not in done.stderr
         assert not (tmp_path / "x.png").exists()
+
+
+@pytest.mark.parametrize("name", ["H1", "H2", "H3"])
+def test_golfer_presets_stay_in_step_with_golfer_params(name):
+    """The shipped golfer-hN presets are the parameters golfer_params builds for HN."""
+    preset, built = load_preset(f"golfer-{name.lower()}"), golfer_params(GOLFERS[name])
+    for section in dataclasses.fields(preset):
+        a, b = getattr(preset, section.name), getattr(built, section.name)
+        for field in dataclasses.fields(a):
+            x, y = getattr(a, field.name), getattr(b, field.name)
+            if isinstance(x, float):
+                assert x == pytest.approx(y, rel=1e-12), (section.name, field.name)
+            else:
+                assert x == y, (section.name, field.name)
