@@ -14,6 +14,7 @@ from typing import Any
 
 import click
 
+from golfswing.cli.options import load_params_option
 from golfswing.errors import GolfswingError
 from golfswing.params.base import read_toml
 from golfswing.params.normalized import NormalizedParams
@@ -82,8 +83,6 @@ def wants_normalized(options: dict[str, Any]) -> bool:
 
 def params_from_options(options: dict[str, Any]) -> NormalizedParams:
     """The preset or file (default ``ch4-golfer``) with the command-line values put in."""
-    from golfswing.cli.options import load_params_option
-
     if options.get("model") not in (None, MODEL):
         given = next(flag for dest, (flag, *_) in OPTIONS.items() if options.get(dest) is not None)
         raise GolfswingError(f"{given}: only for --model {MODEL}, not --model {options['model']}")
