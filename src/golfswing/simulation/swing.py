@@ -166,9 +166,7 @@ class _Run:
                 )
             if segment.event == "arm_starts":
                 continue
-            if segment.event is not None:
-                return segment
-            if t >= self.t_max or segment.event == "arm_limit":
+            if segment.event is not None or t >= self.t_max:
                 return segment
             self.record("breakpoint", t, y)
 
