@@ -17,6 +17,7 @@ from pathlib import Path
 
 import pytest
 
+from golfswing.errors import ParameterError
 from golfswing.params import preset_names, registered_models
 from golfswing.reproduction import golden
 
@@ -120,6 +121,26 @@ def test_tolerance_arithmetic():
     assert golden.Tolerance(0.0, 0.0, "").allows(3.0, 3.0) and not golden.Tolerance(0.0, 0.0, "").allows(3.0, 3.0001)
     with pytest.raises(KeyError, match="no tolerance type"):
         golden.quantity_type("swing", "something_new")
+
+
+def test_a_partial_write_replaces_only_the_named_cases_and_keeps_the_rest_bit_for_bit(recorded, tmp_path):
+    def case(name: str, shift: float) -> golden.Case:
+        entry = copy.deepcopy(recorded["cases"][name])
+        entry["values"] = {q: v + shift for q, v in entry["values"].items()}
+        return golden.Case(name, **entry)
+
+    # "today's" numbers: every case a little off the recorded ones, as after a change of numerics
+    now = {name: case(name, 1e-15) for name in recorded["cases"]}
+    now["flexible/subject-a/new"] = case("flexible/subject-a/ch3-neutral", 1.0)
+    merged = golden.merge(recorded, now, ("flexible/subject-",))
+    assert set(merged) == set(recorded["cases"]) | {"flexible/subject-a/new"}
+    for name, entry in recorded["cases"].items():
+        expected = now[name].values if name.startswith("flexible/subject-") else entry["values"]
+        assert merged[name].values == expected, name
+    path = golden.write(tmp_path / "golden.json", merged)
+    assert golden.load(path)["cases"]["rigid/NW/maximum"] == recorded["cases"]["rigid/NW/maximum"]
+    with pytest.raises(ParameterError, match="--only 'nope': no golden case starts with it"):
+        golden.merge(recorded, now, ("nope",))
 
 
 @pytest.mark.slow

@@ -12,6 +12,7 @@ Commands (run from the repository root)::
 
     python -m golfswing.reproduction.golden --check [PATH]    # which numbers moved, and by how much
     python -m golfswing.reproduction.golden --write [PATH]    # regenerate the file (default tests/data/golden.json)
+    python -m golfswing.reproduction.golden --write --only NAME_PREFIX [PATH]  # those cases only; others as recorded
     python -m golfswing.reproduction.golden --measure         # how far the numbers move with tightened tolerances
 
 Regenerating is legitimate only for an intended change of physics or of a
@@ -556,6 +557,24 @@ def write(path: str | Path = DEFAULT_PATH, cases: dict[str, Case] | None = None)
     return atomic_write_text(path, to_json(compute() if cases is None else cases))
 
 
+def merge(recorded: dict[str, Any], cases: dict[str, Case], prefixes: tuple[str, ...]) -> dict[str, Case]:
+    """The ``recorded`` file's cases with those whose names start with one of ``prefixes`` taken from ``cases``.
+
+    Every other case keeps its recorded numbers bit for bit (a regeneration for a change that should move
+    only some cases must not rewrite the rest with the last digits of today's numerics).
+    """
+    from golfswing.errors import ParameterError
+
+    def chosen(name: str) -> bool:
+        return name.startswith(prefixes)
+
+    unmatched = [p for p in prefixes if not any(name.startswith(p) for name in cases)]
+    if unmatched:
+        raise ParameterError(f"--only {unmatched[0]!r}: no golden case starts with it")
+    kept = {name: Case(name, **entry) for name, entry in recorded["cases"].items() if not chosen(name)}
+    return {**kept, **{name: case for name, case in cases.items() if chosen(name)}}
+
+
 def measure(factor: float = 100.0, robot_offset_deg: float = 1e-11) -> str:
     """How far every number moves with tolerances ``factor`` times tighter (and the robot's start
     ``robot_offset_deg`` off), per quantity type, against its tolerance."""
@@ -603,8 +622,16 @@ def main(argv: list[str] | None = None) -> int:
     mode.add_argument("--write", action="store_true", help="recompute and write the golden file")
     mode.add_argument("--check", action="store_true", help="recompute and list every number that moved (exit 1)")
     mode.add_argument("--measure", action="store_true", help="how far the numbers move with tighter tolerances")
+    parser.add_argument(
+        "--only",
+        action="append",
+        metavar="NAME_PREFIX",
+        help="with --write: rewrite only the cases whose names start with this (repeatable); the rest as recorded",
+    )
     parser.add_argument("path", nargs="?", default=str(DEFAULT_PATH), help=f"golden file (default {DEFAULT_PATH})")
     args = parser.parse_args(argv)
+    if args.only and not args.write:
+        parser.error("--only goes with --write")
     try:
         start = time.perf_counter()
         if args.measure:
@@ -612,6 +639,8 @@ def main(argv: list[str] | None = None) -> int:
             return 0
         if args.write:
             cases = compute()
+            if args.only:
+                cases = merge(load(args.path), cases, tuple(args.only))
             path = write(args.path, cases)
             n = sum(len(c.values) for c in cases.values())
             print(f"wrote {n} golden values of {len(cases)} cases to {path} ({time.perf_counter() - start:.1f} s)")
