@@ -110,10 +110,12 @@ def test_reproduce_ch3_writes_its_report(reproduced):
         assert (folder / figure.filename).stat().st_size > 1000
     # the identified subjects reproduce every number they were fitted to, on the ordinary simulation path
     fitted = [c for c in report.comparisons if c.role == "fitted"]
-    assert len(fitted) == 7 and all(c.within_tolerance for c in fitted)
+    assert len(fitted) == 5 and all(c.within_tolerance for c in fitted)
+    # all of them results of the subjects' own (negative) swings: the neutral and positive actions are predicted
+    assert not any(word in c.quantity for c in fitted for word in ("neutral", "positive torque"))
     # every other number of theirs is a prediction with a stated tolerance (or a finding that can fail)
     predicted = [c for c in report.comparisons if c.role == "predicted"]
-    assert len(predicted) == 28 and all(c.tolerance is not None or c.agrees is not None for c in predicted)
+    assert len(predicted) == 30 and all(c.tolerance is not None or c.agrees is not None for c in predicted)
     # fitted rows first, then the predictions, so a reader sees which agreement was earned
     roles = [c.role for c in report.comparisons if c.role]
     assert roles == ["fitted"] * len(fitted) + ["predicted"] * len(predicted)

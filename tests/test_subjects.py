@@ -1,6 +1,6 @@
 """Chapter 3's subjects A and B: the identification, the shipped presets, the torque table spec.
 
-The fits themselves take a minute each on this machine, so the tests that rerun them are slow; the
+The fits themselves take 10-15 s each on this machine, so the tests that rerun them are slow; the
 shipped presets are checked against their fitted numbers on the ordinary simulation path in a few seconds.
 """
 
@@ -14,10 +14,13 @@ import pytest
 from golfswing.actuation.profiles import PiecewiseLinear, parse_torque_spec
 from golfswing.analysis.identification import FAILED_RESIDUAL, FreeParameter, Target, identify
 from golfswing.errors import ActuationError, ParameterError
+from golfswing.models.flexible import FlexibleSwingModel
 from golfswing.params.presets import load_preset, preset_description, preset_path
 from golfswing.reproduction.dissertation import load_chapter_data
 from golfswing.reproduction.subjects import (
+    INITIAL_SHOULDER_TORQUE_NM,
     NEGATIVE_RISE_S,
+    PARAMETERS,
     SUBJECTS,
     differences_from_shipped,
     fit_record,
@@ -112,6 +115,23 @@ def test_the_targets_are_read_from_the_chapter_data_file():
         fitted_rows = {r.result for r in data.rows if r.role == "fitted" and r.result.startswith(design.prefix)}
         assert fitted_rows == set(design.targets)  # every fitted row is a target of the fit, and only those
         assert len(goals) == len(design.free)  # exactly determined: as many numbers as parameters
+        # honestly split: the fit sees only the own (negative) swing; the other actions' numbers are predictions
+        assert all(not key.endswith(("_neutral_J", "_positive_J", "_positive_m_s")) for key in design.targets)
+        assert all(key in PARAMETERS for key in (*design.free, *design.fixed))
+    predicted = {r.result for r in data.rows if r.role == "predicted"}
+    assert {"subject_a_strain_energy_change_neutral_J", "subject_b_strain_energy_change_neutral_J"} <= predicted
+
+
+def test_the_unfitted_initial_load_is_the_driver_presets_and_so_is_the_initial_bending():
+    """T0 is fixed (no fitted number pins it): both subjects start from the driver preset's preloaded shaft."""
+    driver = load_preset("driver")
+    assert float(driver.setup.shoulder_torque) == INITIAL_SHOULDER_TORQUE_NM
+    start = FlexibleSwingModel(driver).initial_state()
+    for design in SUBJECTS.values():
+        assert design.fixed["shoulder_initial_Nm"] == INITIAL_SHOULDER_TORQUE_NM
+        params, torques = shipped_subject(design.name)
+        assert torques.shoulder_initial_Nm == INITIAL_SHOULDER_TORQUE_NM
+        assert np.allclose(FlexibleSwingModel(params).initial_state(), start, rtol=0, atol=1e-12)
 
 
 @pytest.mark.parametrize("name", list(SUBJECTS))
@@ -137,7 +157,7 @@ def test_each_preset_says_which_numbers_were_fitted(name):
 def test_the_shipped_presets_reproduce_their_fitted_numbers_on_the_ordinary_path(name):
     design = SUBJECTS[name]
     params, torques = shipped_subject(name)
-    numbers = fitted_numbers(subject_swings(params, torques, ("negative", "neutral")), design.prefix)
+    numbers = fitted_numbers(subject_swings(params, torques, ("negative",)), design.prefix)
     for target in targets(design):
         assert abs(numbers[target.name] - target.value) < 1e-3 * target.sigma, target.name
 

@@ -314,7 +314,7 @@ def subject_fit_table() -> pd.DataFrame:
 
 def run(out_dir: Path, progress: bool = False) -> ChapterReport:
     """Run the Chapter 3 study and write its figures into ``out_dir``."""
-    from golfswing.reproduction.subjects import shipped_subject
+    from golfswing.reproduction.subjects import INITIAL_SHOULDER_TORQUE_NM, shipped_subject
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -362,15 +362,17 @@ def run(out_dir: Path, progress: bool = False) -> ChapterReport:
     report.tables["ch3_mode_convergence"] = mode_convergence(subject_a)
     report.decisions += [
         "Subjects A and B are identified from the text (golfswing.reproduction.subjects, docs/subjects.md): a "
-        "piecewise-linear shoulder torque (initial value, peak, end; Chapter 5's trapezoid proportions) and, for A, "
-        "the size of its negative wrist torque, fitted by least squares to the rows marked 'fitted'. Every other "
-        "row is a prediction of the shipped presets subject-a, subject-b; the fit is not rerun here.",
+        "piecewise-linear shoulder torque (peak and end; Chapter 5's trapezoid proportions) and, for A, the size of "
+        "its negative wrist torque, fitted by least squares to the rows marked 'fitted', all results of the "
+        "subject's own negative swing. Every other row is a prediction of the shipped presets subject-a, "
+        "subject-b; the fit is not rerun here.",
         "The subjects' own wrist action: held until the natural release, free, then from alpha = 210 deg a linear "
         f"fall to -N over {1000 * PEAK_NM / SLOPE_NM_S:.1f} ms (the positive action's rise, mirrored); N fitted to "
         "A's +1.06 J, B's N = 8 N m (REFERENCE.md's mirror image: no printed number identifies it).",
-        "The shaft starts bent as the initial shoulder torque holds it (preload_shaft); the neutral action's "
-        "printed release fixes that initial load, since the text says the initial strain energy is almost "
-        "completely released then.",
+        f"The shaft starts bent as the initial shoulder torque holds it (preload_shaft). That initial torque is not "
+        f"fitted (no fitted number pins it): it is the driver preset's {INITIAL_SHOULDER_TORQUE_NM:g} N m, so both "
+        "subjects start from that preset's state (0.50 J of strain energy), and the neutral action's release is a "
+        "prediction.",
         "Arm (Lampsa's, Table 2-1), club (351 g, 110 cm, EI 33.78 N m^2), plane 60 deg and start angles are the "
         "driver preset's; the dissertation's arm values (from Ae et al.'s formula) and start angles are not printed.",
         f"Neutral and positive actions: a linear rise from 0 at {SLOPE_NM_S} N m/s (Chapter 2's ramp rate) to "

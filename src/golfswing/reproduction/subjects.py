@@ -5,14 +5,13 @@ shoulder and wrist torques (Figure 3-5), which it draws but does not print.
 What the text does print about each subject (section 3.4, 3.5) is enough to
 pin down a small torque model, and the rest is then a prediction:
 
-* **fitted** (``role = "fitted"`` rows of ``data/ch3.toml``): the downswing's
-  length (325 ms for A, 435 ms for B: the impact of the subject's own,
-  negative-torque swing), the head speed of that swing (implied by the printed
-  positive-torque speed and gain: 40.40 / 1.137 and 32.18 / 1.120 m/s), the
-  strain energy the neutral action releases (-0.40 / -0.45 J; the text says the
-  shaft's initial strain energy is "almost completely released" then, so this
-  fixes the initial bending) and, for A, the +1.06 J the negative action absorbs;
-* **predicted** (``role = "predicted"``): everything else, run by
+* **fitted** (``role = "fitted"`` rows of ``data/ch3.toml``): only the
+  subject's own, negative-torque swing: its length (325 ms for A, 435 ms for
+  B, to impact), its head speed (implied by the printed positive-torque speed
+  and gain: 40.40 / 1.137 and 32.18 / 1.120 m/s) and, for A, the +1.06 J of
+  strain energy it absorbs (B's negative action prints no number);
+* **predicted** (``role = "predicted"``): everything else, the strain energy
+  the neutral action releases (-0.40 / -0.45 J) included, run by
   :mod:`golfswing.reproduction.ch3` from the shipped presets.
 
 The torque model (docs/subjects.md):
@@ -20,8 +19,11 @@ The torque model (docs/subjects.md):
 * shoulder: piecewise linear, ``T0`` at the start of the downswing rising to
   ``P`` at ``RISE_SHARE * end``, held to ``(RISE_SHARE + HOLD_SHARE) * end``,
   falling to 0 at ``end`` (the proportions of Chapter 5's trapezoid, which the
-  dissertation uses for its emulated golfers; ``T0 > 0`` because the shaft is
-  bent at the start, and bent as that load holds it: ``preload_shaft``);
+  dissertation uses for its emulated golfers); the shaft starts bent as that
+  initial load holds it (``preload_shaft``).  ``T0`` is not fitted: no fitted
+  number pins it (the neutral release did, and it is a prediction), so it is
+  the ``driver`` preset's 75 N m, and both subjects start from that preset's
+  state, the shaft bent 0.50 J, as they take its arm, club and start angles;
 * wrist: held until the natural release, free, then from alpha = 210 deg the
   subject's negative torque rises linearly to ``-N`` over the rise time of the
   positive action (0 -> 8 N m at 93.7 N m/s, 85 ms): the mirror image of the
@@ -29,6 +31,7 @@ The torque model (docs/subjects.md):
   +1.06 J); B's is not printed, so B takes the project's default mirror image,
   ``N = 8 N m`` (REFERENCE.md).
 
+A fits ``P, e, N`` to three numbers, B ``P, e`` to two: both exactly determined.
 Arm, club, plane and start angles are the ``driver`` preset's (docs/flexible-model.md).
 
 ``python -m golfswing.reproduction.subjects --write`` runs the fits and writes
@@ -73,6 +76,14 @@ HOLD_SHARE = 0.05 / 0.346
 NEGATIVE_RISE_S = PEAK_NM / SLOPE_NM_S
 #: B's negative torque is not identified by any printed number: REFERENCE.md's mirror image
 DEFAULT_NEGATIVE_PEAK_NM = PEAK_NM
+#: T0 of both subjects, not identified by a fitted number: the base preset's constant shoulder torque, so the
+#: subjects start from its state (the shaft preloaded to 0.50 J) as they take its arm, club and start angles
+INITIAL_SHOULDER_TORQUE_NM = 75.0
+#: why a parameter is fixed rather than fitted (the presets' headers say it)
+FIXED_BECAUSE = {
+    "shoulder_initial_Nm": "the driver preset's; no fitted number pins it",
+    "negative_wrist_peak_Nm": "REFERENCE.md's mirror image; no printed number sizes it",
+}
 RECORD = "ch3-subjects.toml"
 FAILURES: tuple[type[Exception], ...] = (GolfswingError, IntegrationFailed)
 
@@ -148,12 +159,8 @@ class SubjectDesign:
 
 
 def _targets(prefix: str, *extra: str) -> tuple[str, ...]:
-    return (
-        f"{prefix}downswing_ms",
-        f"{prefix}head_speed_negative_m_s",
-        *(f"{prefix}{key}" for key in extra),
-        f"{prefix}strain_energy_change_neutral_J",
-    )
+    """The own (negative) swing's numbers: duration, head speed and any ``extra`` (A's absorbed strain energy)."""
+    return (f"{prefix}downswing_ms", f"{prefix}head_speed_negative_m_s", *(f"{prefix}{key}" for key in extra))
 
 
 SUBJECTS: dict[str, SubjectDesign] = {
@@ -161,18 +168,18 @@ SUBJECTS: dict[str, SubjectDesign] = {
         "A",
         "subject-a",
         10,
-        ("shoulder_initial_Nm", "shoulder_peak_Nm", "shoulder_end_s", "negative_wrist_peak_Nm"),
-        (60.0, 150.0, 0.30, 40.0),
-        {},
+        ("shoulder_peak_Nm", "shoulder_end_s", "negative_wrist_peak_Nm"),
+        (150.0, 0.30, 40.0),
+        {"shoulder_initial_Nm": INITIAL_SHOULDER_TORQUE_NM},
         _targets("subject_a_", "strain_energy_change_negative_J"),
     ),
     "B": SubjectDesign(
         "B",
         "subject-b",
         28,
-        ("shoulder_initial_Nm", "shoulder_peak_Nm", "shoulder_end_s"),
-        (70.0, 50.0, 0.45),
-        {"negative_wrist_peak_Nm": DEFAULT_NEGATIVE_PEAK_NM},
+        ("shoulder_peak_Nm", "shoulder_end_s"),
+        (50.0, 0.45),
+        {"shoulder_initial_Nm": INITIAL_SHOULDER_TORQUE_NM, "negative_wrist_peak_Nm": DEFAULT_NEGATIVE_PEAK_NM},
         _targets("subject_b_"),
     ),
 }
@@ -213,25 +220,19 @@ def subject_swings(
 
 
 def fitted_numbers(swings: Mapping[str, SwingResult], prefix: str) -> dict[str, float]:
-    """The quantities the fit matches, under data/ch3.toml's result keys."""
+    """The quantities the fit matches, under data/ch3.toml's result keys: all of the own (negative) swing."""
     negative = swings["negative"]
-    out = {
+    return {
         f"{prefix}downswing_ms": 1000 * negative.impact.time_s,
         f"{prefix}head_speed_negative_m_s": negative.head_speed,
         f"{prefix}strain_energy_change_negative_J": negative.to_dict()["shaft"]["strain_energy_change_J"],
     }
-    if "neutral" in swings:
-        out[f"{prefix}strain_energy_change_neutral_J"] = swings["neutral"].to_dict()["shaft"]["strain_energy_change_J"]
-    return out
 
 
 def _model(design: SubjectDesign, base: FlexibleParams):
-    needs_neutral = any(key.endswith("_neutral_J") for key in design.targets)
-    actions = ("negative", "neutral") if needs_neutral else ("negative",)
-
     def model(x: NDArray[np.float64]) -> NDArray[np.float64]:
         torques = design.torques(x)
-        numbers = fitted_numbers(subject_swings(torques.params(base), torques, actions), design.prefix)
+        numbers = fitted_numbers(subject_swings(torques.params(base), torques, ("negative",)), design.prefix)
         return np.array([numbers[key] for key in design.targets])
 
     return model
@@ -314,12 +315,13 @@ def _preset_text(fit: SubjectFit) -> str:
             f"#   {p.name} = {v:.6g} +- {s:.2g} {p.unit}"
             for p, v, s in zip(ident.parameters, ident.values, ident.standard_errors)
         ),
-        *(f"#   {key} = {value:g} (fixed, not fitted)" for key, value in d.fixed.items()),
+        *(f"#   {key} = {value:g} (fixed, not fitted: {FIXED_BECAUSE[key]})" for key, value in d.fixed.items()),
         "# The subject's own (negative) wrist action is not a preset key: from alpha = 210 deg the wrist torque",
         f"# falls linearly to -{t.negative_wrist_peak_Nm:.6g} N m over {NEGATIVE_RISE_S * 1000:.1f} ms, i.e.",
         f"#   golfswing simulate --preset {d.preset} --wrist AW --wrist-torque -{t.negative_wrist_peak_Nm:.6g} "
         f"--onset-deg 210 --wrist-torque-slope {t.negative_wrist_peak_Nm / NEGATIVE_RISE_S:.6g}",
-        "# Arm, club, plane and start angles are the driver preset's (docs/flexible-model.md).",
+        "# Arm, club, plane, start angles and, through the initial shoulder torque, the initial shaft bending",
+        "# are the driver preset's (docs/flexible-model.md, docs/subjects.md).",
     ]
     return "\n".join(header) + "\n" + fit.params.to_toml(description=description)
 
