@@ -32,6 +32,7 @@ from golfswing.actuation.profiles import TorqueProfile, as_torque_profile
 from golfswing.actuation.schedule import ScheduledWrist
 from golfswing.actuation.wrist import ACTION_NAMES, NaturalRelease, WristAction, as_wrist_action
 from golfswing.analysis.criteria import Criterion
+from golfswing.analysis.optimal_progress import OptimizationProgress
 from golfswing.analysis.scaling import ScalingReport, Verification, predict_swing, relative_differences
 from golfswing.errors import ParameterError
 from golfswing.io import writable_folder
@@ -661,6 +662,7 @@ def optimize(
     shoulder_power_max_W: float | None = None,
     mesh_tolerance: float = 1e-5,
     baseline: bool = True,
+    progress: Callable[[OptimizationProgress], None] | None = None,
 ) -> OptimalSwingResult:
     """The best wrist (and shoulder) torque history within the golfer's limits, verified by re-simulation.
 
@@ -705,6 +707,10 @@ def optimize(
     baseline
         Run the Chapter 2 grid searches at the same T and criterion (True), for the comparison and the PAW
         warm start.
+    progress
+        Called with an :class:`~golfswing.analysis.optimal_progress.OptimizationProgress` (stage, message,
+        fraction done, IPOPT iteration) at every stage and IPOPT iteration, on the calling thread; an exception
+        it raises stops the run within one iteration and propagates (how a page cancels a run).
 
     Returns
     -------
@@ -745,6 +751,7 @@ def optimize(
         shoulder_power_max_W=shoulder_power_max_W,
         mesh_tolerance=mesh_tolerance,
         baseline=baseline,
+        progress=progress,
     )
 
 

@@ -49,6 +49,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from golfswing.actuation.profiles import TorqueProfile
+from golfswing.analysis.optimal_progress import ProgressCallback, Stage, iteration_reporter, report
 from golfswing.errors import OptimizationError, ParameterError
 from golfswing.models.base import ARM, WRIST, SwingModel
 from golfswing.simulation import collocation as co
@@ -700,8 +701,29 @@ class OptimalSolve:
     notes: tuple[str, ...] = field(default_factory=tuple)
 
 
-def _ipopt(tol: float = 1e-9) -> co.SolverOptions:
-    return co.SolverOptions(tol=tol, max_iter=3000)
+def _ipopt(tol: float = 1e-9, on_iteration: Callable[[int, float], None] | None = None) -> co.SolverOptions:
+    return co.SolverOptions(tol=tol, max_iter=3000, on_iteration=on_iteration)
+
+
+class _Reporter:
+    """The progress callback of one solve_optimal_swing run: the stage it is in, and IPOPT's iterations."""
+
+    def __init__(self, progress: ProgressCallback | None) -> None:
+        self.progress = progress
+        self.where: tuple[Stage, str, float] = ("start", "", 0.0)
+
+    def stage(self, stage: Stage, message: str, share: float = 0.0) -> None:
+        self.where = (stage, message, share)
+        report(self.progress, stage, message, share)
+
+    def on_iteration(self, iteration: int, objective: float) -> None:
+        hook = iteration_reporter(self.progress, *self.where)
+        if hook is not None:
+            hook(iteration, objective)
+
+    @property
+    def hook(self) -> Callable[[int, float], None] | None:
+        return None if self.progress is None else self.on_iteration
 
 
 def solve_optimal_swing(
@@ -711,19 +733,26 @@ def solve_optimal_swing(
     free_intervals: int = 48,
     mesh_tolerance: float = 1e-5,
     max_refinements: int = 5,
+    progress: ProgressCallback | None = None,
 ) -> OptimalSolve:
     """Solve from every start on the default structure, then fix the best one's switching structure and refine.
 
+    ``progress`` hears of every start, mesh and IPOPT iteration (:mod:`golfswing.analysis.optimal_progress`).
     Raises :class:`~golfswing.errors.OptimizationError` when no start converges.
     """
     if not starts:
         raise ValueError("solve_optimal_swing needs at least one start")
+    reporter = _Reporter(progress)
     solver_time = 0.0
     base = default_structure(max(8, free_intervals // 3), free_intervals)
-    first_problem = co.Transcription(transcribe(problem, base), _ipopt())
+    first_problem = co.Transcription(transcribe(problem, base), _ipopt(on_iteration=reporter.hook))
     records: list[StartRecord] = []
     best: co.OCPSolution | None = None
-    for name, swing in starts.items():
+    first_total = sum(arc.intervals for arc in base)
+    for k, (name, swing) in enumerate(starts.items()):
+        reporter.stage(
+            "start", f"first mesh ({first_total} intervals), start {k + 1}/{len(starts)}: {name}", k / len(starts)
+        )
         release = swing.release.time_s if swing.release is not None else swing.impact.time_s / 2
         guess = guess_for(base, Trajectory.of_swing(swing), [release, swing.impact.time_s])
         started = time.perf_counter()
@@ -752,11 +781,16 @@ def solve_optimal_swing(
     previous: float | None = None
     level = 0
     while True:
+        total = sum(arc.intervals for arc in current)
+        reporter.stage(
+            "mesh",
+            f"{'structured' if structured else 'unstructured'} problem, mesh {len(meshes) + 1} ({total} intervals)",
+            len(meshes) / (max_refinements + 1),
+        )
         started = time.perf_counter()
-        attempt = co.solve(transcribe(problem, current), guess, _ipopt())
+        attempt = co.solve(transcribe(problem, current), guess, _ipopt(on_iteration=reporter.hook))
         elapsed = time.perf_counter() - started
         solver_time += elapsed
-        total = sum(arc.intervals for arc in current)
         if not attempt.success:
             if solution is None and structured:
                 # the structure read off the first mesh does not solve: refine the unstructured problem instead

@@ -31,6 +31,7 @@ from golfswing.analysis.optimal import (
     solve_optimal_swing,
     verify,
 )
+from golfswing.analysis.optimal_progress import ProgressCallback, report
 from golfswing.analysis.optimal_result import GridBaseline, OptimalSwingResult
 from golfswing.errors import GolfswingError, OptimizationError, ParameterError
 
@@ -108,8 +109,13 @@ def optimize_swing(
     mesh_tolerance: float = 1e-5,
     free_intervals: int | None = None,
     baseline: bool = True,
+    progress: ProgressCallback | None = None,
 ) -> OptimalSwingResult:
-    """Solve, refine and verify the optimal swing (see the module docstring)."""
+    """Solve, refine and verify the optimal swing (see the module docstring).
+
+    ``progress`` hears of each stage and IPOPT iteration (:mod:`golfswing.analysis.optimal_progress`); an
+    exception it raises stops the run and propagates.
+    """
     from golfswing.actuation.profiles import parse_torque_spec
     from golfswing.models import build_model
     from golfswing.params.normalized import NormalizedParams
@@ -142,6 +148,8 @@ def optimize_swing(
         shoulder_power_max_W=shoulder_power_max_W,
     )
     rigid = isinstance(params, RigidParams)
+    if baseline and rigid:
+        report(progress, "baseline", f"Chapter 2 grid searches at T = {wrist_torque_max_Nm:g} N m ({criterion})")
     grid = grid_baseline(params, shoulder, wrist_torque_max_Nm, criterion) if (baseline and rigid) else None
     starts = _starts(params, model, shoulder, wrist_torque_max_Nm, criterion, grid)
     if free_intervals is None:
@@ -149,7 +157,9 @@ def optimize_swing(
     if objective == "min-wrist-effort":
         _check_target_speed(problem, starts, free_intervals)
     try:
-        solve = solve_optimal_swing(problem, starts, free_intervals=free_intervals, mesh_tolerance=mesh_tolerance)
+        solve = solve_optimal_swing(
+            problem, starts, free_intervals=free_intervals, mesh_tolerance=mesh_tolerance, progress=progress
+        )
     except OptimizationError as exc:
         if ball_position_m is not None:
             low, high = _ball_position_range(problem, starts, free_intervals)
@@ -159,6 +169,7 @@ def optimize_swing(
             ) from None
         raise
     schedule = schedule_of(problem, solve.solution)
+    report(progress, "verify", "re-simulating the optimal torque history on the ordinary path")
     verification = verify(problem, solve.solution, schedule)
     if not verification.agrees:
         raise OptimizationError(
@@ -166,6 +177,7 @@ def optimize_swing(
             f"ordinary path against {verification.optimizer_head_speed_m_s:.6f} m/s (relative "
             f"{verification.relative_difference:.1e}, tolerance {verification.tolerance:g}); not reported as an optimum"
         )
+    report(progress, "done", f"optimum v_h {verification.optimizer_head_speed_m_s:.4f} m/s, verified")
     return OptimalSwingResult(problem, solve, schedule, verification, grid, time.perf_counter() - started)
 
 

@@ -139,12 +139,60 @@ class Guess:
 
 @dataclass(frozen=True)
 class SolverOptions:
-    """IPOPT settings; ``tol`` is IPOPT's convergence tolerance on the scaled NLP error."""
+    """IPOPT settings; ``tol`` is IPOPT's convergence tolerance on the scaled NLP error.
+
+    ``on_iteration(iteration, objective)`` is called after every IPOPT iteration
+    (CasADi's ``iteration_callback``); an exception raised from it stops IPOPT at
+    once and propagates from :meth:`Transcription.solve`.
+    """
 
     tol: float = 1e-10
     max_iter: int = 3000
     print_level: int = 0
     extra: dict[str, Any] = field(default_factory=dict)
+    on_iteration: Callable[[int, float], None] | None = None
+
+
+def _iteration_callback(n_variables: int, n_constraints: int, hook: Callable[[int, float], None]) -> Any:
+    """A CasADi callback that hands IPOPT's iterations to ``hook`` and stops IPOPT when the hook raises."""
+    import casadi
+
+    class IterationCallback(casadi.Callback):  # type: ignore[misc]
+        def __init__(self) -> None:
+            casadi.Callback.__init__(self)
+            self.iteration = 0
+            self.error: BaseException | None = None
+            self.construct("iteration_callback", {})
+
+        def get_n_in(self) -> int:
+            return int(casadi.nlpsol_n_out())
+
+        def get_n_out(self) -> int:
+            return 1
+
+        def get_name_in(self, i: int) -> str:
+            return str(casadi.nlpsol_out(i))
+
+        def get_name_out(self, i: int) -> str:
+            return "stop"
+
+        def get_sparsity_in(self, i: int) -> Any:
+            size = {"f": 1, "x": n_variables, "lam_x": n_variables, "g": n_constraints, "lam_g": n_constraints}
+            rows = size.get(str(casadi.nlpsol_out(i)))
+            return casadi.Sparsity(0, 0) if rows is None else casadi.Sparsity.dense(rows)
+
+        def eval(self, arg: Any) -> list[int]:
+            if self.error is not None:
+                return [1]
+            try:
+                hook(self.iteration, float(arg[casadi.nlpsol_out().index("f")]))
+            except BaseException as exc:  # handed back to the caller after IPOPT stops
+                self.error = exc
+                return [1]
+            self.iteration += 1
+            return [0]
+
+    return IterationCallback()
 
 
 def radau_scheme(degree: int) -> tuple[Array, Array, Array, Array]:
@@ -430,6 +478,10 @@ class Transcription:
             "print_time": False,
             **{f"ipopt.{k}": v for k, v in options.extra.items()},
         }
+        self.iteration_callback = None  # kept alive as long as the solver that calls it
+        if options.on_iteration is not None:
+            self.iteration_callback = _iteration_callback(int(w.shape[0]), int(g.shape[0]), options.on_iteration)
+            settings["iteration_callback"] = self.iteration_callback
         self.solver = casadi.nlpsol("collocation", "ipopt", {"x": w, "f": objective, "g": g}, settings)
         self.read = casadi.Function("read", [w], _flatten_layout(layout))
         self.layout = layout
@@ -459,9 +511,14 @@ class Transcription:
     def solve(self, guess: Guess) -> OCPSolution:
         """IPOPT from ``guess``; check ``success`` before using the answer."""
         nlp = self.nlp
+        callback = self.iteration_callback
+        if callback is not None:
+            callback.iteration, callback.error = 0, None
         started = time.perf_counter()
         result = self.solver(x0=self.initial_point(guess), lbx=nlp.lbw, ubx=nlp.ubw, lbg=nlp.lbg, ubg=nlp.ubg)
         elapsed = time.perf_counter() - started
+        if callback is not None and callback.error is not None:
+            raise callback.error
         stats = self.solver.stats()
         status = str(stats.get("return_status", "unknown"))
         phases = _phase_solutions(self.problem, self.layout, self.read(result["x"]), self.tau)
