@@ -152,3 +152,26 @@ def test_a_sweep_runs_in_the_background_and_its_optimum_can_be_used(page: Explor
     expected = cli_head_speed(cli, "--wrist", "PW", "--wrist-torque", "15", "--release-deg", "172")
     assert significant(float(speed)) == significant(expected)
     assert not math.isnan(float(speed))
+
+
+def test_an_optimization_runs_in_the_background_and_shows_the_cli_optimum(page: ExplorerPage, cli):
+    page.choose("model", "rigid")
+    page.wait_for(lambda: "lampsa-driver · rigid" in page.text("gs-status"), "the rigid preset")
+    page.open_card("gs-card-optimize")
+    statuses: list[str] = []
+
+    def optimum() -> str:
+        statuses.append(page.text("gs-optimize-status"))
+        return page.text("gs-opt-head-speed")
+
+    page.click("gs-optimize-run")
+    shown = page.wait_for(optimum, "the optimum's head speed", timeout_s=300)
+    assert any(s.startswith("optimizing:") for s in statuses), statuses  # its progress was shown
+    done = cli("optimize", "--preset", "lampsa-driver", "--wrist-torque-max", "15", "--json")
+    assert done.code == 0, done.stderr
+    expected = json.loads(done.stdout)
+    assert significant(float(shown)) == significant(expected["optimum"]["head_speed_m_s"])
+    resimulated = expected["verification"]["resimulated_head_speed_m_s"]
+    assert significant(float(page.text("gs-opt-resimulated"))) == significant(resimulated)
+    assert significant(float(page.text("gs-opt-grid"))) == significant(expected["baseline"]["best_grid_head_speed_m_s"])
+    assert "locked" in page.text("gs-optimize-phases") and "impact" in page.text("gs-optimize-phases")

@@ -13,7 +13,8 @@ import pytest
 from golfswing import GolfswingError, ParameterError, load_preset, make_wrist_action, preset_toml, simulate
 from golfswing.errors import SwingError
 from golfswing.params import params_from_mapping
-from golfswing.visualisation.explorer.jobs import SweepJob
+from golfswing.visualisation.explorer.jobs import OptimizeJob, OptimumView, SweepJob
+from golfswing.visualisation.explorer.optimize_card import phases_html, rigid_only_note
 from golfswing.visualisation.explorer.shot import ShotView, find_shot_function, numbers_of, shot_of
 from golfswing.visualisation.explorer.state import (
     MAX_UPLOAD_BYTES,
@@ -150,6 +151,73 @@ def test_the_sweep_job_says_why_it_cannot_run():
     job.start()
     assert done.wait(60)
     assert "need the rigid model" in str(answer["e"])
+
+
+def run_optimize_job(
+    params, torque: float = 15.0, criterion: str = "maximum", cancel_at: str | None = None, timeout_s: float = 300
+):
+    """Run an OptimizeJob to its end: (view, error, progress messages); ``cancel_at``: cancel at the first such one."""
+    seen: list[tuple[float, str]] = []
+    done = threading.Event()
+    answer: dict[str, object] = {}
+
+    def progress(fraction: float, message: str) -> None:
+        assert not done.is_set(), "progress after the end"
+        seen.append((fraction, message))
+        if cancel_at is not None and cancel_at in message:
+            job.cancel()
+
+    def finished(view, error):
+        answer.update(view=view, error=error)
+        done.set()
+
+    job = OptimizeJob(params, torque, criterion, None, progress, finished, label="test", min_interval_s=0.0)
+    job.start()
+    assert done.wait(timeout_s), "the optimization did not finish"
+    job.join(10)
+    assert not job.running
+    return answer["view"], answer["error"], seen
+
+
+@pytest.fixture(scope="module")
+def optimum_run():
+    return run_optimize_job(load_preset("lampsa-driver"))
+
+
+def test_the_optimize_job_reports_its_stages_and_finds_a_verified_optimum(optimum_run):
+    view, error, seen = optimum_run
+    assert error is None and isinstance(view, OptimumView)
+    fractions = [f for f, _ in seen]
+    assert fractions == sorted(fractions) and fractions[0] == 0.0 and fractions[-1] == 1.0
+    messages = " | ".join(m for _, m in seen)
+    for stage in ("grid searches", "start 1/4", "mesh 2", "IPOPT iteration", "re-simulating"):
+        assert stage in messages
+    # the optimum is never worse than the Chapter 2 patterns, and the ordinary path agrees with it
+    assert view.grid_head_speed_m_s is not None and view.head_speed_m_s >= view.grid_head_speed_m_s
+    assert view.gain == pytest.approx(view.head_speed_m_s / view.grid_head_speed_m_s - 1.0, rel=1e-12)
+    assert view.resimulated_head_speed_m_s == pytest.approx(view.head_speed_m_s, rel=1e-4)
+    assert view.summary["optimum"]["head_speed_m_s"] == view.head_speed_m_s
+    # the torque history: locked first, then |G2| <= T (the optimizer's bound) up to impact
+    free = view.time_s > view.phases[0]["end_time_s"] + 1e-9
+    assert view.phases[0]["kind"] == "locked" and len(view.phases) >= 2
+    assert np.abs(view.wrist_torque_Nm[free]).max() <= 15.0 * (1 + 1e-6)
+    assert view.time_s[-1] == pytest.approx(view.summary["optimum"]["impact_time_s"], rel=1e-4)
+    table = phases_html(view)
+    assert table.count("<tr>") == len(view.phases) and "to impact" in table
+
+
+def test_the_optimize_job_cancels_within_an_iteration():
+    view, error, seen = run_optimize_job(load_preset("lampsa-driver"), cancel_at="IPOPT iteration 2")
+    assert view is None and error == "optimization cancelled"
+    assert "IPOPT iteration 2" in seen[-1][1]  # nothing ran on after the cancel
+
+
+def test_the_optimize_job_says_why_it_cannot_run():
+    view, error, _ = run_optimize_job(load_preset("driver"), timeout_s=60)
+    assert view is None and "not solved yet" in str(error) and "\n" not in str(error)
+    assert "rigid" in rigid_only_note("flexible") and rigid_only_note("rigid") == ""
+    view, error, _ = run_optimize_job(load_preset("lampsa-driver"), criterion="stance-center", timeout_s=60)
+    assert view is None and "criterion" in str(error) and "\n" not in str(error)
 
 
 class FakeShot:

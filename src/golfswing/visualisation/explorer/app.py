@@ -32,7 +32,8 @@ from golfswing.errors import GolfswingError, ParameterError
 from golfswing.models.generated import compiled_equations
 from golfswing.params import load_preset
 from golfswing.visualisation.explorer import DEFAULT_PORT
-from golfswing.visualisation.explorer.jobs import SweepJob
+from golfswing.visualisation.explorer.jobs import CANCELLED, SweepJob
+from golfswing.visualisation.explorer.optimize_card import OptimizeCard
 from golfswing.visualisation.explorer.shot import ShotFunction, ShotView, find_shot_function, numbers_of, shot_of
 from golfswing.visualisation.explorer.state import (
     CRITERIA,
@@ -90,6 +91,7 @@ CSS = """
 .gs-numbers th { text-align: left; font-weight: normal; padding: 2px 10px 2px 0; color: #444; }
 .gs-numbers td { padding: 2px 8px; font-variant-numeric: tabular-nums; text-align: right; }
 .gs-numbers .gs-head-speed { font-weight: bold; font-size: 18px; }
+.gs-opt-label { margin: 12px 0 2px 0; font-weight: bold; }
 """
 
 
@@ -131,6 +133,7 @@ class Explorer:
         self.widgets: dict[str, Any] = {}
         self.errors: dict[str, pn.pane.Alert] = {}
         self._build_fixed_controls()
+        self.optimizer = OptimizeCard(self)
         self.parameter_box = pn.Column(sizing_mode="stretch_width")
         self._build_parameter_controls()
         self.template = self._layout()
@@ -326,6 +329,7 @@ class Explorer:
             self.parameter_box,
             swing_card,
             sweep_card,
+            self.optimizer.card(),
         ]
         if self.shot_function is not None:
             shot_tab = pn.Column(self.views.shot_figure, self.shot_note, sizing_mode="stretch_width")
@@ -386,6 +390,7 @@ class Explorer:
         self.normalized_note.visible = normalized
         for key, row in self.wrist_rows.items():
             row.visible = key in setup.wrist_controls
+        self.optimizer.sync(setup)
 
     # -- events --------------------------------------------------------------
     def _on_control(self, key: str, event: Any) -> None:
@@ -603,7 +608,7 @@ class Explorer:
                 '<p class="gs-command">The same swing from the shell, with the TOML below:<br>'
                 f"<code>{_unbroken(self.shown.setup.cli_command())}</code></p>"
             )
-        self.numbers.object = title + numbers_table(rows) + command
+        self.numbers.object = title + numbers_table(rows) + self.optimizer.numbers_html() + command
 
     # -- exports -------------------------------------------------------------
     def _toml_file(self) -> io.BytesIO:
@@ -653,7 +658,7 @@ class Explorer:
         self.sweep_run.disabled, self.sweep_cancel.disabled = False, True
         self.sweep_progress.visible = False
         if error is not None or optima is None:
-            if error and error.startswith("sweep cancelled"):
+            if error and error.startswith(f"sweep {CANCELLED}"):
                 self.sweep_status.object = error
             else:
                 self.sweep_status.object = ""
@@ -696,6 +701,7 @@ class Explorer:
     def close(self) -> None:
         if self.sweep_job is not None:
             self.sweep_job.cancel()
+        self.optimizer.close()
         self.executor.shutdown(wait=False, cancel_futures=True)
 
 

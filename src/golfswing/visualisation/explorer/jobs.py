@@ -2,16 +2,26 @@
 
 A :class:`SweepJob` runs the Chapter 2 grid searches
 (:func:`golfswing.api.sweep`) one wrist torque at a time, reports
-the fraction done after each, and can be cancelled between torques.  The
-callbacks run on the worker thread; the page hands them to its own event loop.
+the fraction done after each, and can be cancelled between torques.  An
+:class:`OptimizeJob` runs :func:`golfswing.optimize` for the page's set-up,
+reports its stages and IPOPT iterations through the optimizer's progress hook,
+and is cancelled within one IPOPT iteration.  The callbacks run on the worker
+thread; the page hands them to its own event loop.  (CasADi's IPOPT and the
+compiled kernels leave the interpreter to the page's thread often enough that
+a redraw during a job stays quick: benchmarks/bench_explorer.py measures it.)
 """
 
 from __future__ import annotations
 
+import logging
+import math
 import threading
+import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
 
 from golfswing.analysis.sweeps import GRID_COLUMNS
 from golfswing.errors import GolfswingError
@@ -20,31 +30,33 @@ if TYPE_CHECKING:
     import pandas as pd
 
     from golfswing.actuation.profiles import TorqueProfile
+    from golfswing.analysis.optimal_progress import OptimizationProgress
+    from golfswing.analysis.optimal_result import OptimalSwingResult
     from golfswing.params.base import ParameterSet
 
-# the optimum's wrist timing and head speed, then how it compares
-OPTIMA_COLUMNS = [*GRID_COLUMNS[: GRID_COLUMNS.index("ball_position_m") + 1], "gain_over_NW", "efficiency"]
+log = logging.getLogger("golfswing.explorer")
+
+#: The models :func:`golfswing.optimize` solves.  The flexible model's optimizer is being written (issue 11.5):
+#: once ``golfswing.optimize`` accepts flexible parameters, add "flexible" here and the page offers it as it is.
+OPTIMIZABLE_MODELS: tuple[str, ...] = ("rigid",)
+#: The impact criteria the optimizer knows (the page's stance-center one is not among them).
+OPTIMIZABLE_CRITERIA: tuple[str, ...] = ("maximum", "vertical")
+CANCELLED = "cancelled"  # how the message of a cancelled job begins, after the job's name
 
 
-@dataclass
-class SweepJob:
-    """The best wrist timing per action and torque, computed in the background."""
+class _Background:
+    """Start, cancel and wait for a job's worker thread (``_run``)."""
 
-    params: ParameterSet
-    actions: Sequence[str]
-    torques: Sequence[float]
-    shoulder: TorqueProfile | None
-    on_progress: Callable[[float, str], None]
-    on_done: Callable[[pd.DataFrame | None, str | None], None]
-    _cancelled: threading.Event = field(default_factory=threading.Event)
-    _thread: threading.Thread | None = None
+    _cancelled: threading.Event
+    _thread: threading.Thread | None
+    thread_name = "golfswing-explorer-job"
 
     def start(self) -> None:
-        self._thread = threading.Thread(target=self._run, name="golfswing-explorer-sweep", daemon=True)
+        self._thread = threading.Thread(target=self._run, name=self.thread_name, daemon=True)
         self._thread.start()
 
     def cancel(self) -> None:
-        """Stop after the torque being computed."""
+        """Stop at the job's next check (between torques, or within one IPOPT iteration)."""
         self._cancelled.set()
 
     @property
@@ -56,6 +68,28 @@ class SweepJob:
             self._thread.join(timeout)
 
     def _run(self) -> None:
+        raise NotImplementedError
+
+
+# the optimum's wrist timing and head speed, then how it compares
+OPTIMA_COLUMNS = [*GRID_COLUMNS[: GRID_COLUMNS.index("ball_position_m") + 1], "gain_over_NW", "efficiency"]
+
+
+@dataclass
+class SweepJob(_Background):
+    """The best wrist timing per action and torque, computed in the background."""
+
+    params: ParameterSet
+    actions: Sequence[str]
+    torques: Sequence[float]
+    shoulder: TorqueProfile | None
+    on_progress: Callable[[float, str], None]
+    on_done: Callable[[pd.DataFrame | None, str | None], None]
+    _cancelled: threading.Event = field(default_factory=threading.Event)
+    _thread: threading.Thread | None = None
+    thread_name = "golfswing-explorer-sweep"
+
+    def _run(self) -> None:
         import pandas as pd
 
         from golfswing.api import sweep
@@ -65,7 +99,7 @@ class SweepJob:
         try:
             for k, torque in enumerate(self.torques):
                 if self._cancelled.is_set():
-                    self.on_done(None, f"sweep cancelled after {k} of {len(self.torques)} torques")
+                    self.on_done(None, f"sweep {CANCELLED} after {k} of {len(self.torques)} torques")
                     return
                 self.on_progress(
                     k / len(self.torques), f"wrist torque T = {torque:g} N m ({k + 1}/{len(self.torques)})"
@@ -81,3 +115,101 @@ class SweepJob:
         optima = optima[optima["action"].isin(wanted)].reset_index(drop=True)
         self.on_progress(1.0, "done")
         self.on_done(optima[[c for c in OPTIMA_COLUMNS if c in optima.columns]], None)
+
+
+@dataclass(frozen=True)
+class OptimumView:
+    """What the page shows of a verified optimum: its numbers, phases and torque history (plain data)."""
+
+    label: str  # the set-up it was solved for
+    head_speed_m_s: float  # the optimizer's v_h at impact
+    resimulated_head_speed_m_s: float  # the same torque history on the ordinary path (golfswing.simulate)
+    grid_action: str | None  # the best Chapter 2 pattern at the same T and criterion
+    grid_head_speed_m_s: float | None
+    gain: float | None  # optimum / best grid - 1
+    structure: str  # the phases in words
+    phases: tuple[dict[str, Any], ...]
+    time_s: np.ndarray  # the re-simulated swing's history
+    wrist_torque_Nm: np.ndarray
+    shoulder_torque_Nm: np.ndarray
+    summary: dict[str, Any]  # OptimalSwingResult.to_dict(): the ``golfswing optimize --json`` shape
+
+    @classmethod
+    def of(cls, result: OptimalSwingResult, label: str) -> OptimumView:
+        d = result.to_dict()
+        baseline = d["baseline"]
+        history = result.verification.swing.sample(5e-4)
+        return cls(
+            label=label,
+            head_speed_m_s=float(d["optimum"]["head_speed_m_s"]),
+            resimulated_head_speed_m_s=float(d["verification"]["resimulated_head_speed_m_s"]),
+            grid_action=None if baseline is None else baseline["best_grid_action"],
+            grid_head_speed_m_s=None if baseline is None else float(baseline["best_grid_head_speed_m_s"]),
+            gain=d["gain_over_best_grid"],
+            structure=d["structure"]["text"],
+            phases=tuple(d["phases"]),
+            time_s=np.asarray(history["time_s"]),
+            wrist_torque_Nm=np.asarray(history["wrist_torque_Nm"]),
+            shoulder_torque_Nm=np.asarray(history["shoulder_torque_Nm"]),
+            summary=d,
+        )
+
+
+class _Stop(Exception):
+    """Raised from the optimizer's progress hook to cancel it (never a GolfswingError: not a failure)."""
+
+
+@dataclass
+class OptimizeJob(_Background):
+    """:func:`golfswing.optimize` for the page's set-up, in the background, with its progress.
+
+    ``on_progress(fraction, message)`` hears of every stage and, at most every
+    ``min_interval_s``, of IPOPT's iterations; ``on_done(view, error)`` gets an
+    :class:`OptimumView` or the one-line message of the failure (it begins with
+    ``"optimization cancelled"`` when cancelled).
+    """
+
+    params: ParameterSet
+    wrist_torque_max_Nm: float
+    criterion: str
+    shoulder: TorqueProfile | None
+    on_progress: Callable[[float, str], None]
+    on_done: Callable[[OptimumView | None, str | None], None]
+    label: str = ""
+    min_interval_s: float = 0.1
+    _cancelled: threading.Event = field(default_factory=threading.Event)
+    _thread: threading.Thread | None = None
+    _last_report: float = -math.inf
+    thread_name = "golfswing-explorer-optimize"
+
+    def _progress(self, progress: OptimizationProgress) -> None:
+        if self._cancelled.is_set():
+            raise _Stop
+        now = time.monotonic()
+        if progress.iteration is None or progress.iteration == 0 or now - self._last_report >= self.min_interval_s:
+            self._last_report = now
+            self.on_progress(progress.fraction, progress.message)
+
+    def _run(self) -> None:
+        from golfswing.api import optimize
+
+        try:
+            result = optimize(
+                self.params,
+                wrist_torque_max_Nm=self.wrist_torque_max_Nm,
+                criterion=self.criterion,  # type: ignore[arg-type]
+                shoulder=self.shoulder,
+                progress=self._progress,
+            )
+            view = OptimumView.of(result, self.label)
+        except _Stop:
+            self.on_done(None, f"optimization {CANCELLED}")
+            return
+        except GolfswingError as exc:
+            self.on_done(None, str(exc))
+            return
+        except Exception as exc:  # a failure of ours: say so in the page and keep serving
+            log.exception("explorer: the optimization failed")
+            self.on_done(None, f"internal error ({type(exc).__name__}: {exc}); please report it")
+            return
+        self.on_done(view, None)

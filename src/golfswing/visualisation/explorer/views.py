@@ -141,6 +141,7 @@ class SwingViews:
         self.energy = ColumnDataSource({"term": [], "value": [], "pinned": []})
         self.shot_path = ColumnDataSource({"x": [], "y": []})
         self.pinned_shot_path = ColumnDataSource({"x": [], "y": []})
+        self.optimum = ColumnDataSource({"t": [], "wrist_torque": [], "shoulder_torque": []})  # the optimizer's
         self.cursors: list[Span] = []
         self.y_columns: dict[Any, list[str]] = {}  # time figure -> the columns it draws
         self.stick = self._stick_figure()
@@ -226,6 +227,11 @@ class SwingViews:
             [("shoulder_torque", "shoulder", "#2ca02c"), ("wrist_torque", "wrist (holding while locked)", "#8c564b")],
             x_range,
         )
+        torques.line(
+            "t", "wrist_torque", source=self.optimum, color="black", line_dash="dotdash", line_width=2,
+            legend_label="optimal wrist torque (optimizer)",
+        )  # fmt: skip
+        self.torques_figure = torques
         tip = self._time_figure("shaft tip deflection", "mm", [("tip_mm", "tip deflection", "#17becf")], x_range)
         return [angles, rates, speed, torques, tip]
 
@@ -292,10 +298,13 @@ class SwingViews:
         centre, half = (low + high) / 2, 0.54 * float(np.max(high - low))
         _set_range(self.stick.x_range, centre[0] - half, centre[0] + half)
         _set_range(self.stick.y_range, centre[1] - half, centre[1] + half)
-        t_end = max(float(d.frame_times[-1]) for d in drawings)
+        optimum = self.optimum.data
+        t_end = max([float(d.frame_times[-1]) for d in drawings] + [float(t) for t in optimum["t"][-1:]])
         _set_range(self.time_figures[0].x_range, 0.0, 1.02 * t_end)
         for fig, columns in self.y_columns.items():
             values = np.concatenate([_time_columns(d)[c] for d in drawings for c in columns])
+            if fig is self.torques_figure:
+                values = np.concatenate([values, np.asarray(optimum["wrist_torque"], dtype=float)])
             values = values[np.isfinite(values)]
             if len(values):
                 low_y, high_y = float(values.min()), float(values.max())
@@ -335,6 +344,11 @@ class SwingViews:
         self.energy.data = {**self.energy.data, "pinned": list(self.energy.data["value"])}
         self.fit_ranges()
 
+    def show_optimum(self, time_s: Any, wrist_torque_Nm: Any, shoulder_torque_Nm: Any) -> None:
+        """Overlay an optimal torque history on the torques figure (empty arrays: remove it)."""
+        self.optimum.data = {"t": time_s, "wrist_torque": wrist_torque_Nm, "shoulder_torque": shoulder_torque_Nm}
+        self.fit_ranges()
+
     def set_frame(self, index: int) -> None:
         """Show the swing at scrubber position ``index`` (0 = start, N_FRAMES - 1 = impact)."""
         if self.current is None:
@@ -362,10 +376,10 @@ def _set_range(axis: Range1d, start: float, end: float) -> None:
     axis.reset_start, axis.reset_end = start, end
 
 
-def numbers_table(rows: list[tuple[str, str, str, str | None, str]]) -> str:
+def numbers_table(rows: list[tuple[str, str, str, str | None, str]], heading: str = "this swing") -> str:
     """HTML of the numbers panel: (label, css class, this swing, pinned or None, unit)."""
     pinned = any(r[3] is not None for r in rows)
-    head = "<tr><th></th><th>this swing</th>" + ("<th>pinned</th>" if pinned else "") + "<th></th></tr>"
+    head = f"<tr><th></th><th>{html.escape(heading)}</th>" + ("<th>pinned</th>" if pinned else "") + "<th></th></tr>"
     body = []
     for label, css, value, pin, unit in rows:
         cells = f'<td class="gs-value {css}">{html.escape(value)}</td>'
