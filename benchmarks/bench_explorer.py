@@ -4,7 +4,11 @@ Starts ``golfswing explore`` on 127.0.0.1, opens it in headless Chromium and
 changes a number box ``--repeat`` times per case:
 
 - rigid: the AW onset on the lampsa-driver preset (budget 200 ms);
-- flexible: the shaft's EI on the driver preset (budget 1 s).
+- flexible: the shaft's EI on the driver preset (budget 1 s);
+- rigid+opt: the rigid case again while the page's Optimize job (``golfswing.optimize``
+  for lampsa-driver, T = 15 N m, on its worker thread) is running; a redraw counts
+  only when the job was running both when it was typed and when it was drawn (the
+  job is started again whenever it finishes).
 
 Each redraw is timed in the page, from the box's change event until the
 page shows the new swing and two animation frames have passed (Bokeh paints
@@ -32,7 +36,8 @@ from golfswing.visualisation.explorer.browser import ExplorerPage, chromium, run
 from golfswing.visualisation.explorer.state import Setup
 from golfswing.visualisation.explorer.views import SwingDrawing
 
-BUDGET_MS = {"rigid": 200.0, "flexible": 1000.0}
+BUDGET_MS = {"rigid": 200.0, "flexible": 1000.0, "rigid+opt": 200.0}
+CASES = ("rigid", "flexible", "rigid+opt")
 
 
 def tree_cpu_s(root_pids: list[int]) -> float:
@@ -138,6 +143,35 @@ def measured_redraws(page: ExplorerPage, pids: list[int], key: str, values: list
     return times, 1e3 * (tree_cpu_s(pids) - cpu_before) / len(values)
 
 
+def redraws_during_optimization(page: ExplorerPage, key: str, first: float, count: int) -> tuple[list[float], int]:
+    """``count`` redraw times of new values typed into ``key`` (from ``first`` up, one apart) while the Optimize
+    job runs, and how many jobs were started for them."""
+
+    def running() -> bool:
+        return page.text("gs-optimize-status").startswith("optimizing:")
+
+    page.open_card("gs-card-optimize")
+    times: list[float] = []
+    jobs = 0
+    value = first
+    while len(times) < count:
+        if not running():
+            page.wait_for(lambda: not _run_disabled(page), "the Optimize button", 300)
+            page.click("gs-optimize-run")
+            jobs += 1
+            page.wait_for(lambda: running() and "IPOPT" in page.text("gs-optimize-status"), "the job's IPOPT", 300)
+        elapsed = page.redraw_ms(key, value)  # a new value each time: an unchanged box sends no change event
+        value += 1.0
+        if running():  # the job was running from before the change until after the drawing
+            times.append(elapsed)
+    return times, jobs
+
+
+def _run_disabled(page: ExplorerPage) -> bool:
+    host = page.element("gs-optimize-run")
+    return bool(page.driver.execute_script("return arguments[0].shadowRoot.querySelector('button').disabled;", host))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=10, help="changes per case (default 10)")
@@ -151,6 +185,7 @@ def main() -> None:
         return Setup.from_preset("driver").with_value("shaft.flexural_rigidity_N_m2", 30.0 + k)
 
     bare = {"rigid": bare_ms(rigid, args.repeat), "flexible": bare_ms(flexible, args.repeat)}
+    bare["rigid+opt"] = bare["rigid"]
     minimal = minimal_page_ms(args.repeat)
     results: dict[str, tuple[list[float], float]] = {}
     with running_explorer() as server:
@@ -161,13 +196,17 @@ def main() -> None:
             page.changed_head_speed(lambda: page.choose("action", "AW"), "the AW swing")
             onsets = [200.0 + k for k in range(args.repeat)]
             results["rigid"] = measured_redraws(page, pids, "onset_deg", onsets)
+            cpu_before = tree_cpu_s(pids)
+            during, jobs = redraws_during_optimization(page, "onset_deg", 240.0, args.repeat)
+            results["rigid+opt"] = (during, 1e3 * (tree_cpu_s(pids) - cpu_before) / len(during))
+            print(f"rigid+opt: {len(during)} redraws during {jobs} optimizations")
             page.changed_head_speed(lambda: page.choose("action", "NW"), "the NW swing")
             page.changed_head_speed(lambda: page.choose("model", "flexible"), "the flexible swing")
             stiffness = [30.0 + k for k in range(args.repeat)]
             results["flexible"] = measured_redraws(page, pids, "shaft.flexural_rigidity_N_m2", stiffness)
         finally:
             driver.quit()
-    for case in ("rigid", "flexible"):
+    for case in CASES:
         report(case, bare[case], *results[case], minimal)
     print(f"load average after:  {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     print("CPU per redraw: the explorer's server and the browser's processes together (typing included).")

@@ -14,7 +14,7 @@ from golfswing import GolfswingError, ParameterError, load_preset, make_wrist_ac
 from golfswing.errors import SwingError
 from golfswing.params import params_from_mapping
 from golfswing.visualisation.explorer.jobs import OptimizeJob, OptimumView, SweepJob
-from golfswing.visualisation.explorer.optimize_card import phases_html, rigid_only_note
+from golfswing.visualisation.explorer.optimize_card import OptimizeCard, rigid_only_note
 from golfswing.visualisation.explorer.shot import ShotView, find_shot_function, numbers_of, shot_of
 from golfswing.visualisation.explorer.state import (
     MAX_UPLOAD_BYTES,
@@ -179,31 +179,82 @@ def run_optimize_job(
     return answer["view"], answer["error"], seen
 
 
+class PageStub:
+    """What the Optimize card uses of the page: its set-up, error panes, views and event loop (run at once)."""
+
+    def __init__(self, setup: Setup) -> None:
+        import panel as pn
+
+        self.setup = setup
+        self.calls: list[tuple[str, tuple]] = []
+        self.errors: list[dict] = []
+        self.overlays: list[tuple] = []
+        self.views = self
+        self._error_pane = lambda key: pn.pane.Alert("")
+        self._show_errors = self.errors.append
+        self._show_numbers = lambda: self.calls.append(("_show_numbers", ()))
+        self.show_optimum = lambda *arrays: self.overlays.append(arrays)
+
+    def _later(self, function):
+        def call(*args):
+            self.calls.append((function.__name__, args))
+            function(*args)
+
+        return call
+
+
+def run_card(setup: Setup, timeout_s: float = 300) -> tuple[OptimizeCard, PageStub]:
+    page = PageStub(setup)
+    card = OptimizeCard(page)  # type: ignore[arg-type]
+    card.sync(setup)
+    card._on_run(None)
+    if card.job is not None:
+        card.job.join(timeout_s)
+        assert not card.job.running, "the optimization did not finish"
+    return card, page
+
+
 @pytest.fixture(scope="module")
-def optimum_run():
-    return run_optimize_job(load_preset("lampsa-driver"))
+def optimized_card():
+    return run_card(Setup.from_preset("lampsa-driver"))
 
 
-def test_the_optimize_job_reports_its_stages_and_finds_a_verified_optimum(optimum_run):
-    view, error, seen = optimum_run
-    assert error is None and isinstance(view, OptimumView)
-    fractions = [f for f, _ in seen]
+def test_the_optimize_card_shows_its_progress_and_a_verified_optimum(optimized_card):
+    card, page = optimized_card
+    view = card.optimum
+    assert isinstance(view, OptimumView) and page.errors == [{}]
+    progress = [args for name, args in page.calls if name == "_progress"]
+    fractions = [f for f, _ in progress]
     assert fractions == sorted(fractions) and fractions[0] == 0.0 and fractions[-1] == 1.0
-    messages = " | ".join(m for _, m in seen)
+    messages = " | ".join(m for _, m in progress)
     for stage in ("grid searches", "start 1/4", "mesh 2", "IPOPT iteration", "re-simulating"):
         assert stage in messages
+    assert [name for name, _ in page.calls][-2:] == ["_done", "_show_numbers"]
+    assert card.status.object.startswith("optimization done") and not card.run.disabled and card.cancel.disabled
     # the optimum is never worse than the Chapter 2 patterns, and the ordinary path agrees with it
     assert view.grid_head_speed_m_s is not None and view.head_speed_m_s >= view.grid_head_speed_m_s
     assert view.gain == pytest.approx(view.head_speed_m_s / view.grid_head_speed_m_s - 1.0, rel=1e-12)
     assert view.resimulated_head_speed_m_s == pytest.approx(view.head_speed_m_s, rel=1e-4)
-    assert view.summary["optimum"]["head_speed_m_s"] == view.head_speed_m_s
-    # the torque history: locked first, then |G2| <= T (the optimizer's bound) up to impact
-    free = view.time_s > view.phases[0]["end_time_s"] + 1e-9
+    assert view.summary["wrist_torque_max_Nm"] == 15.0  # the page's wrist torque, the card's box being blank
+    # the torque history drawn: locked first, then |G2| <= T up to impact
+    ((time_s, wrist, _),) = page.overlays
+    free = time_s > view.phases[0]["end_time_s"] + 1e-9
     assert view.phases[0]["kind"] == "locked" and len(view.phases) >= 2
-    assert np.abs(view.wrist_torque_Nm[free]).max() <= 15.0 * (1 + 1e-6)
-    assert view.time_s[-1] == pytest.approx(view.summary["optimum"]["impact_time_s"], rel=1e-4)
-    table = phases_html(view)
-    assert table.count("<tr>") == len(view.phases) and "to impact" in table
+    assert np.abs(wrist[free]).max() <= 15.0 * (1 + 1e-6)
+    assert time_s[-1] == pytest.approx(view.summary["optimum"]["impact_time_s"], rel=1e-4)
+    assert card.phases.object.count("<tr>") == len(view.phases) and "to impact" in card.phases.object
+    numbers = card.numbers_html()
+    for css in ("gs-opt-head-speed", "gs-opt-resimulated", "gs-opt-grid", "gs-opt-gain"):
+        assert css in numbers
+    assert f"{view.head_speed_m_s:.4f}" in numbers and f"{100 * view.gain:+.3f}" in numbers
+
+
+def test_the_optimize_card_names_a_model_the_optimizer_does_not_solve():
+    card, page = run_card(Setup.from_preset("driver"), timeout_s=60)
+    assert card.note.visible and "rigid model only" in card.note.object
+    (message,) = page.errors[-1].values()
+    assert "not solved yet" in message and "\n" not in message and card.optimum is None
+    assert rigid_only_note("rigid") == ""
 
 
 def test_the_optimize_job_cancels_within_an_iteration():
@@ -213,9 +264,6 @@ def test_the_optimize_job_cancels_within_an_iteration():
 
 
 def test_the_optimize_job_says_why_it_cannot_run():
-    view, error, _ = run_optimize_job(load_preset("driver"), timeout_s=60)
-    assert view is None and "not solved yet" in str(error) and "\n" not in str(error)
-    assert "rigid" in rigid_only_note("flexible") and rigid_only_note("rigid") == ""
     view, error, _ = run_optimize_job(load_preset("lampsa-driver"), criterion="stance-center", timeout_s=60)
     assert view is None and "criterion" in str(error) and "\n" not in str(error)
 

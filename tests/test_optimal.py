@@ -66,6 +66,22 @@ def test_radau_collocation_finds_the_bang_bang_minimum_time_of_a_double_integrat
     np.testing.assert_allclose(u[10:], 1.0, atol=1e-6)
     # the collocation polynomial is exact for this dynamics: x(t) = 1 - t^2 / 2 on the first half
     assert solution.phases[0].state_at(0.5)[0] == pytest.approx(1.0 - 0.125, abs=1e-7)
+    # the iteration hook hears every IPOPT iteration (0 is the start) and an exception from it stops IPOPT
+    heard: list[tuple[int, float]] = []
+    watched = co.Transcription(problem, co.SolverOptions(on_iteration=lambda k, f: heard.append((k, f))))
+    again = watched.solve(guess)
+    assert again.success and [k for k, _ in heard] == list(range(again.iterations + 1))
+    assert heard[-1][1] == pytest.approx(again.objective, rel=1e-9)
+
+    class Stop(Exception):
+        pass
+
+    def stop_at_3(k: int, f: float) -> None:
+        if k == 3:
+            raise Stop
+
+    with pytest.raises(Stop):
+        co.Transcription(problem, co.SolverOptions(on_iteration=stop_at_3)).solve(guess)
 
 
 # -- the golf problem -------------------------------------------------------------------------------------------
