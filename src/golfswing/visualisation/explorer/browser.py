@@ -282,22 +282,43 @@ def _is_number(text: str) -> bool:
 
 
 def main(argv: list[str] | None = None) -> None:
-    """``python -m golfswing.visualisation.explorer.browser OUT.png``: the screenshot of the docs."""
+    """``python -m golfswing.visualisation.explorer.browser OUT.png [--optimize]``: the screenshots of the docs.
+
+    By default an AW swing over a pinned one (docs/img/explorer.png); with ``--optimize`` the optimal wrist
+    torque of the Optimize card over the swing's, its numbers and phases (docs/img/explorer-optimize.png).
+    """
     args = sys.argv[1:] if argv is None else argv
-    out = Path(args[0] if args else "docs/img/explorer.png")
+    optimize = "--optimize" in args
+    names = [a for a in args if a != "--optimize"]
+    out = Path(names[0] if names else ("docs/img/explorer-optimize.png" if optimize else "docs/img/explorer.png"))
     with running_explorer() as server:
-        driver = chromium(window=(1500, 1150))
+        driver = chromium(window=(1500, 1400 if optimize else 1150))
         try:
             page = ExplorerPage(driver, server.url)
-            page.changed_head_speed(lambda: page.choose("action", "AW"), "the AW swing")
-            page.changed_head_speed(lambda: page.type_into("onset_deg", 200), "the AW swing")
-            page.click("gs-pin")
-            page.changed_head_speed(lambda: page.type_into("onset_deg", 230), "the second AW swing")
+            if optimize:
+                _optimized(page)
+            else:
+                page.changed_head_speed(lambda: page.choose("action", "AW"), "the AW swing")
+                page.changed_head_speed(lambda: page.type_into("onset_deg", 200), "the AW swing")
+                page.click("gs-pin")
+                page.changed_head_speed(lambda: page.type_into("onset_deg", 230), "the second AW swing")
             time.sleep(1.0)
             page.screenshot(out)
         finally:
             driver.quit()
     print(f"wrote {out}")
+
+
+def _optimized(page: ExplorerPage) -> None:
+    """The optimum on the page, the torques tab open and the Optimize card in view."""
+    page.open_card("gs-card-optimize")
+    page.click("gs-optimize-run")
+    page.wait_for(lambda: page.text("gs-opt-head-speed"), "the optimum", timeout_s=300)
+    tabs = page.element("gs-tabs")
+    for tab in tabs.shadow_root.find_elements("css selector", ".bk-tab"):
+        if tab.text.startswith("Torques"):
+            page._press(tab)
+    page.driver.execute_script("arguments[0].scrollIntoView({block: 'end'});", page.element("gs-optimize-phases"))
 
 
 if __name__ == "__main__":

@@ -125,7 +125,7 @@ class OptimizeCard:
         self.job = job
         self.progress.value, self.progress.visible = 0, True
         self.run.disabled, self.cancel.disabled = True, False
-        self.status.object = "optimizing: starting"
+        self.status.object = f"optimizing: starting ({job.label})"
         self.started = time.perf_counter()
         job.start()
 
@@ -185,17 +185,14 @@ def phases_html(view: OptimumView) -> str:
     body = []
     for k, row in enumerate(view.phases):
         last = k == len(view.phases) - 1
-        until = "impact" if last else f"{row['end_arm_angle_deg']:.2f} deg"
+        until = ("impact" if last else f"{row['end_arm_angle_deg']:.2f} deg") + f" at {row['end_time_s']:.4f} s"
         if row["kind"] == "locked":
             what = f"locked (holding torque {row['wrist_torque_Nm']:+.2f} N m at its end)"
         elif row["kind"] == "bang":
             what = f"free, {row['wrist_torque_Nm']:+g} N m"
         else:
             what = f"free, varying {row['wrist_torque_min_Nm']:+.2f}..{row['wrist_torque_max_Nm']:+.2f} N m"
-        body.append(
-            f"<tr><td>{k + 1}</td><td>{html.escape(what)}</td><td>{row['start_time_s']:.4f}..{row['end_time_s']:.4f} s"
-            f"</td><td>to {html.escape(until)}</td></tr>"
-        )
+        body.append(f"<tr><td>{k + 1}</td><td>{html.escape(what)}</td><td>to {html.escape(until)}</td></tr>")
     return (
         f"<p>Phases of the optimum ({html.escape(view.structure)}):</p>"
         f'<table class="gs-numbers gs-opt-phases">{"".join(body)}</table>'
