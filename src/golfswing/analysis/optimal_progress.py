@@ -8,7 +8,8 @@ IPOPT iteration and when the answer is verified.  It runs on the optimizer's
 thread, between IPOPT iterations, so it should be quick.
 
 An exception raised by the callback stops the optimization (within one IPOPT
-iteration) and propagates unchanged from :func:`golfswing.optimize`: that is how
+iteration; the grid searches and the re-simulation, which have no iterations,
+at their end) and propagates unchanged from :func:`golfswing.optimize`: that is how
 a caller cancels a run.
 """
 
