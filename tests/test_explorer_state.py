@@ -250,11 +250,12 @@ def test_the_optimize_card_shows_its_progress_and_a_verified_optimum(optimized_c
 
 
 def test_the_optimize_card_names_a_model_the_optimizer_does_not_solve():
-    card, page = run_card(Setup.from_preset("driver"), timeout_s=60)
+    # the normalized model has no optimal-control problem at all (the flexible one is being written: issue 11.5)
+    card, page = run_card(Setup.from_preset("ch4-golfer"), timeout_s=60)
     assert card.note.visible and "rigid model only" in card.note.object
     (message,) = page.errors[-1].values()
-    assert "not solved yet" in message and "\n" not in message and card.optimum is None
-    assert rigid_only_note("rigid") == ""
+    assert "normalized model" in message and "\n" not in message and card.optimum is None
+    assert "rigid model only" in rigid_only_note("flexible") and rigid_only_note("rigid") == ""
 
 
 def test_the_optimize_job_cancels_within_an_iteration():
