@@ -1,4 +1,4 @@
-"""The explorer's logic without a browser: set-ups, exports, uploads, error placement, the sweep job, the shot hook."""
+"""The explorer's logic without a browser: set-ups, exports, uploads, error placement, the jobs, the shot hook."""
 
 from __future__ import annotations
 
@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from golfswing import GolfswingError, ParameterError, load_preset, make_wrist_action, preset_toml, simulate
+from golfswing.analysis.optimal_progress import OptimizationProgress
 from golfswing.errors import SwingError
 from golfswing.params import params_from_mapping
 from golfswing.visualisation.explorer.jobs import OptimizeJob, OptimumView, SweepJob
@@ -256,6 +257,22 @@ def test_the_optimize_card_names_a_model_the_optimizer_does_not_solve():
     (message,) = page.errors[-1].values()
     assert "normalized model" in message and "\n" not in message and card.optimum is None
     assert "rigid model only" in rigid_only_note("flexible") and rigid_only_note("rigid") == ""
+
+
+def test_an_optimizer_that_does_not_converge_leaves_its_one_line_message_under_the_card(monkeypatch):
+    import golfswing.api
+    from golfswing.errors import OptimizationError
+
+    message = "IPOPT did not converge on the refined mesh of 128 intervals (Restoration_Failed)"
+
+    def fails(params, **options):
+        options["progress"](OptimizationProgress("start", "first mesh", 0.15))
+        raise OptimizationError(message)
+
+    monkeypatch.setattr(golfswing.api, "optimize", fails)
+    card, page = run_card(Setup.from_preset("lampsa-driver"), timeout_s=60)
+    assert page.errors[-1] == {"optimize": message} and card.optimum is None
+    assert not card.run.disabled and not card.progress.visible  # ready for the next run
 
 
 def test_the_optimize_job_cancels_within_an_iteration():
