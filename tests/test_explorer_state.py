@@ -1,4 +1,4 @@
-"""The explorer's logic without a browser: set-ups, exports, uploads, error placement, the sweep job, the shot hook."""
+"""The explorer's logic without a browser: set-ups, exports, uploads, error placement, the jobs, the shot hook."""
 
 from __future__ import annotations
 
@@ -11,9 +11,11 @@ import numpy as np
 import pytest
 
 from golfswing import GolfswingError, ParameterError, load_preset, make_wrist_action, preset_toml, simulate
+from golfswing.analysis.optimal_progress import OptimizationProgress
 from golfswing.errors import SwingError
 from golfswing.params import params_from_mapping
-from golfswing.visualisation.explorer.jobs import SweepJob
+from golfswing.visualisation.explorer.jobs import OptimizeJob, OptimumView, SweepJob
+from golfswing.visualisation.explorer.optimize_card import OptimizeCard, rigid_only_note
 from golfswing.visualisation.explorer.shot import ShotView, find_shot_function, numbers_of, shot_of
 from golfswing.visualisation.explorer.state import (
     MAX_UPLOAD_BYTES,
@@ -150,6 +152,138 @@ def test_the_sweep_job_says_why_it_cannot_run():
     job.start()
     assert done.wait(60)
     assert "need the rigid model" in str(answer["e"])
+
+
+def run_optimize_job(
+    params, torque: float = 15.0, criterion: str = "maximum", cancel_at: str | None = None, timeout_s: float = 300
+):
+    """Run an OptimizeJob to its end: (view, error, progress messages); ``cancel_at``: cancel at the first such one."""
+    seen: list[tuple[float, str]] = []
+    done = threading.Event()
+    answer: dict[str, object] = {}
+
+    def progress(fraction: float, message: str) -> None:
+        assert not done.is_set(), "progress after the end"
+        seen.append((fraction, message))
+        if cancel_at is not None and cancel_at in message:
+            job.cancel()
+
+    def finished(view, error):
+        answer.update(view=view, error=error)
+        done.set()
+
+    job = OptimizeJob(params, torque, criterion, None, progress, finished, label="test", min_interval_s=0.0)
+    job.start()
+    assert done.wait(timeout_s), "the optimization did not finish"
+    job.join(10)
+    assert not job.running
+    return answer["view"], answer["error"], seen
+
+
+class PageStub:
+    """What the Optimize card uses of the page: its set-up, error panes, views and event loop (run at once)."""
+
+    def __init__(self, setup: Setup) -> None:
+        import panel as pn
+
+        self.setup = setup
+        self.calls: list[tuple[str, tuple]] = []
+        self.errors: list[dict] = []
+        self.overlays: list[tuple] = []
+        self.views = self
+        self._error_pane = lambda key: pn.pane.Alert("")
+        self._show_errors = self.errors.append
+        self._show_numbers = lambda: self.calls.append(("_show_numbers", ()))
+        self.show_optimum = lambda *arrays: self.overlays.append(arrays)
+
+    def _later(self, function):
+        def call(*args):
+            self.calls.append((function.__name__, args))
+            function(*args)
+
+        return call
+
+
+def run_card(setup: Setup, timeout_s: float = 300) -> tuple[OptimizeCard, PageStub]:
+    page = PageStub(setup)
+    card = OptimizeCard(page)  # type: ignore[arg-type]
+    card.sync(setup)
+    card._on_run(None)
+    if card.job is not None:
+        card.job.join(timeout_s)
+        assert not card.job.running, "the optimization did not finish"
+    return card, page
+
+
+@pytest.fixture(scope="module")
+def optimized_card():
+    return run_card(Setup.from_preset("lampsa-driver"))
+
+
+def test_the_optimize_card_shows_its_progress_and_a_verified_optimum(optimized_card):
+    card, page = optimized_card
+    view = card.optimum
+    assert isinstance(view, OptimumView) and page.errors == [{}]
+    progress = [args for name, args in page.calls if name == "_progress"]
+    fractions = [f for f, _ in progress]
+    assert fractions == sorted(fractions) and fractions[0] == 0.0 and fractions[-1] == 1.0
+    messages = " | ".join(m for _, m in progress)
+    for stage in ("grid searches", "start 1/4", "mesh 2", "IPOPT iteration", "re-simulating"):
+        assert stage in messages
+    assert [name for name, _ in page.calls][-2:] == ["_done", "_show_numbers"]
+    assert card.status.object.startswith("optimization done") and not card.run.disabled and card.cancel.disabled
+    # the optimum is never worse than the Chapter 2 patterns, and the ordinary path agrees with it
+    assert view.grid_head_speed_m_s is not None and view.head_speed_m_s >= view.grid_head_speed_m_s
+    assert view.gain == pytest.approx(view.head_speed_m_s / view.grid_head_speed_m_s - 1.0, rel=1e-12)
+    assert view.resimulated_head_speed_m_s == pytest.approx(view.head_speed_m_s, rel=1e-4)
+    assert view.summary["wrist_torque_max_Nm"] == 15.0  # the page's wrist torque, the card's box being blank
+    # the torque history drawn: locked first, then |G2| <= T up to impact
+    ((time_s, wrist, _),) = page.overlays
+    free = time_s > view.phases[0]["end_time_s"] + 1e-9
+    assert view.phases[0]["kind"] == "locked" and len(view.phases) >= 2
+    assert np.abs(wrist[free]).max() <= 15.0 * (1 + 1e-6)
+    assert time_s[-1] == pytest.approx(view.summary["optimum"]["impact_time_s"], rel=1e-4)
+    assert card.phases.object.count("<tr>") == len(view.phases) and "to impact" in card.phases.object
+    numbers = card.numbers_html()
+    for css in ("gs-opt-head-speed", "gs-opt-resimulated", "gs-opt-grid", "gs-opt-gain"):
+        assert css in numbers
+    assert f"{view.head_speed_m_s:.4f}" in numbers and f"{100 * view.gain:+.3f}" in numbers
+
+
+def test_the_optimize_card_names_a_model_the_optimizer_does_not_solve():
+    # the normalized model has no optimal-control problem at all (the flexible one is being written: issue 11.5)
+    card, page = run_card(Setup.from_preset("ch4-golfer"), timeout_s=60)
+    assert card.note.visible and "rigid model only" in card.note.object
+    (message,) = page.errors[-1].values()
+    assert "normalized model" in message and "\n" not in message and card.optimum is None
+    assert "rigid model only" in rigid_only_note("flexible") and rigid_only_note("rigid") == ""
+
+
+def test_an_optimizer_that_does_not_converge_leaves_its_one_line_message_under_the_card(monkeypatch):
+    import golfswing.api
+    from golfswing.errors import OptimizationError
+
+    message = "IPOPT did not converge on the refined mesh of 128 intervals (Restoration_Failed)"
+
+    def fails(params, **options):
+        options["progress"](OptimizationProgress("start", "first mesh", 0.15))
+        raise OptimizationError(message)
+
+    monkeypatch.setattr(golfswing.api, "optimize", fails)
+    card, page = run_card(Setup.from_preset("lampsa-driver"), timeout_s=60)
+    assert page.errors[-1] == {"optimize": message} and card.optimum is None
+    assert not card.run.disabled and not card.progress.visible  # ready for the next run
+
+
+def test_the_optimize_job_cancels_within_an_iteration():
+    view, error, seen = run_optimize_job(load_preset("lampsa-driver"), cancel_at="IPOPT iteration 2")
+    assert view is None and error == "optimization cancelled"
+    assert "IPOPT iteration 2" in seen[-1][1]  # nothing ran on after the cancel
+
+
+def test_the_optimize_job_says_why_it_cannot_run():
+    view, error, _ = run_optimize_job(load_preset("lampsa-driver"), criterion="stance-center", timeout_s=60)
+    assert view is None and "criterion" in str(error) and "\n" not in str(error)
 
 
 class FakeShot:
