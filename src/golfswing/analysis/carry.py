@@ -48,8 +48,31 @@ def grid_shots(
         return out
     velocity = np.array([model.head_velocity(a, b) for a, b in zip(q, qd)])
     gamma = np.array([model.club_angle(a) for a in q])
-    geometry = face_geometry(velocity, gamma, model.params.setup.plane_inclination_deg, face)
-    launch = strike_arrays(geometry, face, ball, model.head_mass)
+    shots = impact_shots(velocity, gamma, model.params.setup.plane_inclination_deg, face, model.head_mass, ball, air)
+    for key in SHOT_COLUMNS:
+        out[key] = shots[key]
+    return out
+
+
+def impact_shots(
+    head_velocity_plane: np.ndarray,
+    club_angle_rad: np.ndarray,
+    plane_inclination_deg: float,
+    face: ClubFace,
+    head_mass_kg: float,
+    ball: Ball = Ball(),
+    air: Air = Air(),
+    dt: float | None = None,
+) -> dict[str, np.ndarray]:
+    """The shot of N impacts given by the head's velocity in the plane (N, 2) (m/s) and the club angle (N,) (rad).
+
+    The face geometry, the oblique impact and the first flight (compiled batch kernel, step ``dt`` s, default
+    :data:`~golfswing.simulation.flight_batch.DEFAULT_STEP_S`): every column of :data:`SHOT_COLUMNS`, NaN where
+    the face moves away from the ball.  The one path from an impact state to its carry, shared by the sweeps and
+    the optimizer's carry surrogate (:mod:`golfswing.analysis.carry_surrogate`).
+    """
+    geometry = face_geometry(head_velocity_plane, club_angle_rad, plane_inclination_deg, face)
+    launch = strike_arrays(geometry, face, ball, head_mass_kg)
     hit = np.isfinite(launch["ball_speed_m_s"])
     states = launch_states(
         np.where(hit, launch["ball_speed_m_s"], 1.0),
@@ -58,7 +81,8 @@ def grid_shots(
         np.where(hit, launch["launch_direction_deg"], 0.0),
         np.where(hit, launch["spin_axis_deg"], 0.0),
     )
-    flights = fly_many(states, ball, air)
+    flights = fly_many(states, ball, air) if dt is None else fly_many(states, ball, air, dt)
+    out = {}
     for key in SHOT_COLUMNS:
         source = flights if key in flights else launch if key in launch else geometry
         out[key] = np.where(hit, source[key], np.nan)
