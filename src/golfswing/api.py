@@ -654,7 +654,7 @@ def optimize(
     model: Literal["rigid", "flexible"] | None = None,
     wrist_torque_max_Nm: float = 15.0,
     criterion: Literal["maximum", "vertical"] = "maximum",
-    objective: Literal["head-speed", "min-wrist-effort"] = "head-speed",
+    objective: Literal["head-speed", "min-wrist-effort", "carry"] = "head-speed",
     target_head_speed_m_s: float | None = None,
     ball_position_m: float | None = None,
     shoulder: TorqueProfile | str | None = None,
@@ -691,7 +691,10 @@ def optimize(
         Impact by ``"maximum"`` (d v_h/dt = 0, eq 2-5) or ``"vertical"`` (shaft vertical, eq 2-9).
     objective
         ``"head-speed"`` (maximize v_h at impact), ``"min-wrist-effort"`` (least integral of G2^2 reaching
-        ``target_head_speed_m_s``).
+        ``target_head_speed_m_s``), ``"carry"`` (the ball's carry, through a surrogate of the impact and flight
+        verified by the re-simulated shot; the result is a
+        :class:`~golfswing.analysis.optimal_carry.CarryOptimalSwingResult` with ``carry_m``, ``shot`` and the
+        head-speed optimum beside it; docs/optimal-control.md).
     target_head_speed_m_s
         The least head speed at impact of ``min-wrist-effort`` (m/s).
     ball_position_m
@@ -739,6 +742,22 @@ def optimize(
     resolved = resolve_params(params, preset)
     if model is not None and model != resolved.model:
         raise ParameterError(f"--model {model}: the parameters are for the {resolved.model!r} model")
+    if objective == "carry":
+        from golfswing.analysis.optimal_carry import optimize_carry
+
+        if target_head_speed_m_s is not None:
+            raise ParameterError("--target-head-speed-m-s: only used by --objective min-wrist-effort")
+        return optimize_carry(
+            resolved,
+            wrist_torque_max_Nm=wrist_torque_max_Nm,
+            criterion=criterion,
+            ball_position_m=ball_position_m,
+            shoulder=shoulder,
+            shoulder_torque_max_Nm=shoulder_torque_max_Nm,
+            shoulder_power_max_W=shoulder_power_max_W,
+            mesh_tolerance=mesh_tolerance,
+            baseline=baseline,
+        )
     return optimize_swing(
         resolved,
         wrist_torque_max_Nm=wrist_torque_max_Nm,

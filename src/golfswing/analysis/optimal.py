@@ -22,7 +22,8 @@ golf-agnostic transcription of :mod:`golfswing.simulation.collocation`:
   eq 2-5) or the vertical one (theta1 + theta2 = 270 deg, eq 2-9), optionally
   at a prescribed ball position (head X at impact, eq 2-8);
 - **objectives**: v_h at impact (maximized), the wrist effort (integral of
-  the golfer's wrist torque squared) for a target v_h (the ball's carry is not an objective yet).
+  the golfer's wrist torque squared) for a target v_h; the ball's carry, through a smooth surrogate of the
+  impact and flight (:mod:`golfswing.analysis.optimal_carry`).
 
 Every NW, PW, AW and PAW swing of Chapter 2, stopped at its impact, satisfies
 these constraints, so the optimum is at least the best grid swing.
@@ -59,10 +60,10 @@ if TYPE_CHECKING:
     from golfswing.simulation.result import SwingResult
 
 Array = NDArray[np.float64]
-Objective = Literal["head-speed", "min-wrist-effort"]
+Objective = Literal["head-speed", "min-wrist-effort", "carry"]
 #: Internal objectives: the smallest / largest ball position at impact (for the message of an unreachable one).
 RANGE_OBJECTIVES: tuple[str, ...] = ("ball-position-range", "ball-position-range-max")
-OBJECTIVES: tuple[str, ...] = ("head-speed", "min-wrist-effort")
+OBJECTIVES: tuple[str, ...] = ("head-speed", "min-wrist-effort", "carry")
 CRITERIA: tuple[str, ...] = ("maximum", "vertical")
 
 #: A control within this fraction of T of a bound counts as on the bound when the structure is read.
@@ -78,7 +79,9 @@ class OptimalSwingProblem:
     ``shoulder`` is the preset's shoulder torque profile; with
     ``shoulder_torque_max_Nm`` set the shoulder torque becomes a control in
     [-S, S] instead (and ``shoulder_power_max_W`` bounds G1 theta1').
-    ``objective`` ``min-wrist-effort`` needs ``target_head_speed_m_s``.
+    ``objective`` ``min-wrist-effort`` needs ``target_head_speed_m_s``; ``carry`` needs ``carry``, the
+    surrogate's terms (:class:`golfswing.analysis.optimal_carry.CarryTerms`: the carry as a Mayer term of the
+    impact state and the box it holds in).
     """
 
     params: ParameterSet
@@ -91,6 +94,7 @@ class OptimalSwingProblem:
     ball_position_m: float | None = None
     shoulder_torque_max_Nm: float | None = None
     shoulder_power_max_W: float | None = None
+    carry: Any = None
 
     def __post_init__(self) -> None:
         T = self.wrist_torque_max_Nm
@@ -108,6 +112,8 @@ class OptimalSwingProblem:
                 raise ParameterError(f"--target-head-speed-m-s: must be a positive speed in m/s, got {v!r}")
         elif self.target_head_speed_m_s is not None:
             raise ParameterError("--target-head-speed-m-s: only used by --objective min-wrist-effort")
+        if (self.objective == "carry") != (self.carry is not None):
+            raise ValueError("objective 'carry' and the carry surrogate's terms go together")
         if self.ball_position_m is not None and not math.isfinite(self.ball_position_m):
             raise ParameterError(f"--ball-position-m: must be a finite distance in m, got {self.ball_position_m!r}")
         S, P = self.shoulder_torque_max_Nm, self.shoulder_power_max_W
@@ -293,7 +299,7 @@ def transcribe(problem: OptimalSwingProblem, structure: Sequence[Arc], degree: i
                     "shoulder_power", lambda x, u, t: sym.shoulder_torque(x, u, t) * x[n + ARM], -math.inf, P
                 )
             )
-        pinned = problem.ball_position_m is not None or problem.objective in RANGE_OBJECTIVES
+        pinned = problem.ball_position_m is not None or problem.objective in (*RANGE_OBJECTIVES, "carry")
         if not locked and problem.criterion == "maximum" and pinned:
             # the ordinary path's impact is the first maximum of v_h after the release: with the impact pinned to a
             # ball position the optimum could otherwise pass an earlier maximum on its way there
@@ -373,6 +379,9 @@ def transcribe(problem: OptimalSwingProblem, structure: Sequence[Arc], degree: i
         V = float(problem.target_head_speed_m_s)  # type: ignore[arg-type]
         boundary.append(co.BoundaryConstraint("target_head_speed", lambda e: sym.head_speed(e.x_end[-1]), V, math.inf))
         mayer = None
+    elif problem.objective == "carry":
+        mayer = lambda e: -problem.carry.carry(sym, e.x_end[-1])  # noqa: E731
+        boundary += problem.carry.boundary(sym)
     elif problem.objective == "ball-position-range":
         mayer = lambda e: sym.head_x(e.x_end[-1])  # noqa: E731
     elif problem.objective == "ball-position-range-max":

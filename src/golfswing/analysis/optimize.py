@@ -67,6 +67,7 @@ def grid_baseline(params: ParameterSet, shoulder: TorqueProfile, torque: float, 
     best = max(speeds, key=lambda a: speeds[a])
     baseline = GridBaseline(speeds, rows, best, swings[best], note="Chapter 2 grid searches (eqs 2-10..2-14)")
     object.__setattr__(baseline, "_swings", swings)
+    object.__setattr__(baseline, "_sweep", result)  # the grid, for a carry baseline of the same T (optimal_carry)
     return baseline
 
 

@@ -36,10 +36,11 @@ from golfswing.errors import ParameterError
 )
 @click.option(
     "--objective",
-    type=click.Choice(["head-speed", "min-wrist-effort"]),
+    type=click.Choice(["head-speed", "min-wrist-effort", "carry"]),
     default="head-speed",
     show_default=True,
-    help="Maximize v_h at impact, or minimize the integral of the wrist torque squared (needs the target).",
+    help="Maximize v_h at impact, minimize the integral of the wrist torque squared (needs the target), or "
+    "maximize the ball's carry (--json adds the shot).",
 )
 @click.option(
     "--target-head-speed-m-s", type=float, metavar="M_S", help="min-wrist-effort: v_h at impact at least this (m/s)."
