@@ -29,6 +29,8 @@ TITLE = "Beyond the dissertation: optimal wrist torque"
 TORQUES_NM = (5.0, 10.0, 15.0, 20.0, 25.0, 30.0)
 CRITERIA = ("maximum", "vertical")
 PRESET = "lampsa-driver"
+#: The bound of the best-for-carry against best-for-head-speed comparison.
+CARRY_TORQUE_NM = 15.0
 
 
 def solve_all(torques: tuple[float, ...] = TORQUES_NM) -> dict[tuple[float, str], Any]:
@@ -110,6 +112,38 @@ def _shape(text: str) -> str:
     return ", ".join(parts)
 
 
+def carry_comparison(optima: dict[tuple[float, str], Any]) -> tuple[Any, pd.DataFrame]:
+    """The carry optimum at T = 15 N m (maximum criterion) beside the head-speed optimum already solved."""
+    from golfswing.analysis.optimal_carry import comparison_rows, optimize_carry
+    from golfswing.params.presets import load_preset
+
+    head = optima[(CARRY_TORQUE_NM, "maximum")]
+    carry = optimize_carry(load_preset(PRESET), wrist_torque_max_Nm=CARRY_TORQUE_NM, head_speed_optimum=head)
+    return carry, pd.DataFrame(comparison_rows(carry))
+
+
+def carry_results(carry: Any, frame: pd.DataFrame) -> dict[str, Any]:
+    """The numbers of the carry rows of ``data/optimal.toml``."""
+    speed, far = frame.iloc[0], frame.iloc[1]
+    grid = carry.carry_grid
+    return {
+        "carry_optimum_carry_m": float(far["carry_m"]),
+        "carry_optimum_head_speed_m_s": float(far["head_speed_m_s"]),
+        "speed_optimum_carry_m": float(speed["carry_m"]),
+        "speed_optimum_head_speed_m_s": float(speed["head_speed_m_s"]),
+        "carry_gain_m": float(far["carry_m"] - speed["carry_m"]),
+        "carry_ball_shift_mm": 1000.0 * float(far["ball_position_m"] - speed["ball_position_m"]),
+        "carry_switch_deg": far["switch_arm_angles_deg"],
+        "speed_switch_deg": speed["switch_arm_angles_deg"],
+        "best_grid_carry_m": float(grid.carry_m[grid.best_action]),
+        "carry_not_below_both": bool(far["carry_m"] >= max(speed["carry_m"], grid.carry_m[grid.best_action])),
+        "carry_difference_m": float(carry.carry_difference_m),
+        "carry_resimulated": bool(carry.carry_agrees and carry.verification.agrees),
+        "carry_resimulation_head_speed_difference": float(carry.verification.relative_difference),
+        "surrogate_fit_error_m": float(carry.surrogate.fit_error_m),
+    }
+
+
 def plot_gains(frame: pd.DataFrame, path: Path) -> None:
     """v_h of the optimum and of each pattern's best grid swing against T, one panel per criterion."""
     from golfswing.visualisation.style import new_figure, save_figure
@@ -140,6 +174,10 @@ def run(out_dir: Path, progress: bool = False) -> ChapterReport:
     elapsed = time.perf_counter() - started
     frame = table(optima)
     found = results(frame)
+    carry_started = time.perf_counter()
+    carry, carry_frame = carry_comparison(optima)
+    carry_elapsed = time.perf_counter() - carry_started
+    found.update(carry_results(carry, carry_frame))
     report.comparisons += compare_with_dissertation(load_chapter_data("optimal"), found)
     plot_gains(frame, out / "optimal_gain.png")
     optima[(15.0, "maximum")].plot(out / "optimal_torque_T15.png")
@@ -156,6 +194,7 @@ def run(out_dir: Path, progress: bool = False) -> ChapterReport:
         ),
     ]
     report.tables["optimal_vs_grid"] = frame.round(6)
+    report.tables["optimal_carry_vs_head_speed"] = carry_frame.round(6)
     report.notes += [
         f"{len(frame)} optimal-control problems solved, refined and re-simulated in {elapsed:.1f} s "
         f"(IPOPT {frame['solver_time_s'].sum():.1f} s of it; the rest is the Chapter 2 grids and re-simulation).",
@@ -163,6 +202,11 @@ def run(out_dir: Path, progress: bool = False) -> ChapterReport:
         "the holding torque reaches -T (as in PW), then the golfer keeps pulling against the uncocking at -T, "
         "then switches to +T at one arm angle and keeps it to impact: a bang-bang control whose switch angles "
         "are not whole degrees and whose first arc is a retarding torque that PAW does not have.",
+        f"Best for carry against best for head speed (T = {CARRY_TORQUE_NM:g} N m, maximum criterion; "
+        f"{carry_elapsed:.1f} s): the carry optimum is {carry_frame.iloc[1]['structure']}; the head-speed optimum "
+        f"switches at {found['speed_switch_deg']} deg. The ball position moves by {found['carry_ball_shift_mm']:+.1f} "
+        f"mm, the carry by {found['carry_gain_m']:+.2f} m, the head speed by "
+        f"{found['carry_optimum_head_speed_m_s'] - found['speed_optimum_head_speed_m_s']:+.4f} m/s.",
         "Lampsa (1975) solved the same problem by steepest ascent with penalty functions for this arm and club; "
         "his optimal head speed and torque histories are not available to this project (only the paper's "
         "abstract), so they are not compared here.",
@@ -173,6 +217,10 @@ def run(out_dir: Path, progress: bool = False) -> ChapterReport:
         "less than 1e-5 relative (docs/optimal-control.md).",
         "An answer counts only when golfswing.simulate (the phase machine, event location on the dense "
         "solution) re-runs its torque history to the same head speed within 1e-4 relative.",
+        "The carry objective: a cubic B-spline of the carry over the impact state (head velocity in the plane, "
+        "club angle), tabulated by the shot pipeline (face, oblique impact, batch flights), in the NLP; the "
+        "optimum counts only when its re-simulated shot (reference flight) carries the surrogate's distance "
+        "within 0.2 m (docs/optimal-control.md).",
         "The grid baseline is this project's own Chapter 2 sweep at the same T and criterion (whole-degree "
         "angles, the dissertation's grid), so the gain is measured against swings that are themselves verified.",
     ]
