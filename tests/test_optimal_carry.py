@@ -63,8 +63,12 @@ def test_the_surrogate_meets_its_error_bound_off_its_nodes_and_interpolates_at_t
 
 def test_a_too_coarse_surrogate_is_refused_with_its_error():
     box = Box((41.0, 52.0), (1.6, 11.4), (math.radians(270.0), math.radians(284.0)))
-    with pytest.raises(OptimizationError, match=r"misses the shot pipeline by \d+\.\d+ m"):
-        build_carry_surrogate(box, 60.0, ClubFace(), 0.205, velocity_step_m_s=4.0, club_angle_step_deg=4.0)
+    with pytest.raises(
+        OptimizationError, match=r"misses the shot pipeline by \d+\.\d+ m \(tolerance 0.15 m\) with 4x4x5 nodes"
+    ):
+        build_carry_surrogate(
+            box, 60.0, ClubFace(), 0.205, velocity_step_m_s=4.0, club_angle_step_deg=4.0, refinements=0
+        )
 
 
 def test_the_carry_optimum_carries_at_least_the_head_speed_optimum_and_the_best_paw_grid_swing(

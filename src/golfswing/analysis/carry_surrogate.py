@@ -44,8 +44,9 @@ FLIGHT_STEP_S = 0.02
 #: Off-node points at which the fit is checked.
 FIT_SAMPLES = 1000
 #: The spline must reproduce the pipeline's carry to this at every checked point (m).  Measured: about 0.1 m at
-#: most, on the surface where the launch spin ratio is the lift fit's kink S_min (C_L(S) is piecewise linear,
-#: models/ball.py), 0.01 m rms; finer nodes do not lower the maximum, the kink does not smooth out.
+#: most, 0.01 m rms.  The largest errors sit on the surface where the launch spin ratio is the lift fit's kink
+#: S_min (C_L(S) piecewise linear, models/ball.py): there the carry's second derivative jumps (measured: by a
+#: factor 2.4 across it), which a cubic spline smears over a cell.
 FIT_TOLERANCE_M = 0.15
 #: The optimum's carry on the ordinary path must agree with the surrogate's to this (m): the fit's error, the
 #: head state's 1e-4 agreement (about 0.02 m of carry) and the batch flight's step, with room.
@@ -174,36 +175,20 @@ def build_carry_surrogate(
     velocity_step_m_s: float = VELOCITY_STEP_M_S,
     club_angle_step_deg: float = CLUB_ANGLE_STEP_DEG,
     fit_samples: int = FIT_SAMPLES,
+    refinements: int = 1,
 ) -> CarrySurrogate:
     """Tabulate the carry on ``box`` by the shot pipeline, fit the spline and measure its error off the nodes.
 
-    Raises :class:`~golfswing.errors.OptimizationError` when the face misses the ball somewhere in the box (the
-    carry is not defined there) or the fit error exceeds :data:`FIT_TOLERANCE_M`.
+    When the fit error exceeds :data:`FIT_TOLERANCE_M` the node spacing is halved in every direction (eight
+    times the nodes; up to ``refinements`` times) and the fit measured again.  Raises
+    :class:`~golfswing.errors.OptimizationError` when the face misses the ball somewhere in the box (the carry
+    is not defined there) or the error stays above the tolerance.
     """
     import time
 
     from golfswing.errors import OptimizationError
 
     started = time.perf_counter()
-    axes = (
-        _axis(*box.vx_m_s, velocity_step_m_s),
-        _axis(*box.vy_m_s, velocity_step_m_s),
-        _axis(*box.club_angle_rad, math.radians(club_angle_step_deg)),
-    )
-    mesh = np.meshgrid(*axes, indexing="ij")
-    velocity = np.column_stack([mesh[0].ravel(), mesh[1].ravel()])
-    carry = impact_shots(
-        velocity, mesh[2].ravel(), plane_inclination_deg, face, head_mass_kg, ball, air, FLIGHT_STEP_S
-    )["carry_m"]
-    if not np.all(np.isfinite(carry)):
-        raise OptimizationError(
-            "--objective carry: the face moves away from the ball somewhere in the box of impact states "
-            f"{box.to_dict()}; no carry to optimize there"
-        )
-    surrogate = CarrySurrogate(
-        box, axes, carry.reshape(mesh[0].shape), math.nan, math.nan, 0, plane_inclination_deg, face,
-        head_mass_kg, ball, air, 0.0,
-    )  # fmt: skip
     # an unscrambled Halton sample: deterministic, spread over the box, off the nodes
     from scipy.stats import qmc
 
@@ -211,15 +196,36 @@ def build_carry_surrogate(
     lows = np.array([box.vx_m_s[0], box.vy_m_s[0], box.club_angle_rad[0]])
     highs = np.array([box.vx_m_s[1], box.vy_m_s[1], box.club_angle_rad[1]])
     points = lows + unit * (highs - lows)
-    error = surrogate(*points.T) - surrogate.exact(*points.T)
-    result = CarrySurrogate(
-        box, axes, surrogate.carry_m, float(np.max(np.abs(error))), float(np.sqrt(np.mean(error**2))),
-        fit_samples, plane_inclination_deg, face, head_mass_kg, ball, air, time.perf_counter() - started,
-    )  # fmt: skip
-    result.__dict__["function"] = surrogate.function  # the spline fitted once (cached_property's slot)
-    if not result.fit_error_m <= FIT_TOLERANCE_M:
-        raise OptimizationError(
-            f"--objective carry: the carry surrogate misses the shot pipeline by {result.fit_error_m:.3f} m "
-            f"(tolerance {FIT_TOLERANCE_M} m); refine its nodes"
+    for level in range(refinements + 1):
+        scale = 0.5**level
+        axes = (
+            _axis(*box.vx_m_s, velocity_step_m_s * scale),
+            _axis(*box.vy_m_s, velocity_step_m_s * scale),
+            _axis(*box.club_angle_rad, math.radians(club_angle_step_deg) * scale),
         )
-    return result
+        mesh = np.meshgrid(*axes, indexing="ij")
+        velocity = np.column_stack([mesh[0].ravel(), mesh[1].ravel()])
+        carry = impact_shots(
+            velocity, mesh[2].ravel(), plane_inclination_deg, face, head_mass_kg, ball, air, FLIGHT_STEP_S
+        )["carry_m"]
+        if not np.all(np.isfinite(carry)):
+            raise OptimizationError(
+                "--objective carry: the face moves away from the ball somewhere in the box of impact states "
+                f"{box.to_dict()}; no carry to optimize there"
+            )
+        trial = CarrySurrogate(
+            box, axes, carry.reshape(mesh[0].shape), math.nan, math.nan, 0, plane_inclination_deg, face,
+            head_mass_kg, ball, air, 0.0,
+        )  # fmt: skip
+        error = trial(*points.T) - trial.exact(*points.T)
+        result = CarrySurrogate(
+            box, axes, trial.carry_m, float(np.max(np.abs(error))), float(np.sqrt(np.mean(error**2))),
+            fit_samples, plane_inclination_deg, face, head_mass_kg, ball, air, time.perf_counter() - started,
+        )  # fmt: skip
+        result.__dict__["function"] = trial.function  # the spline fitted once (cached_property's slot)
+        if result.fit_error_m <= FIT_TOLERANCE_M:
+            return result
+    raise OptimizationError(
+        f"--objective carry: the carry surrogate misses the shot pipeline by {result.fit_error_m:.3f} m "
+        f"(tolerance {FIT_TOLERANCE_M} m) with {'x'.join(str(len(a)) for a in result.axes)} nodes"
+    )
