@@ -919,6 +919,15 @@ class Verification:
     def agrees(self) -> bool:
         return abs(self.relative_difference) <= self.tolerance
 
+    def require_agreement(self, what: str = "") -> None:
+        """Raise :class:`~golfswing.errors.OptimizationError` (prefixed by ``what``) unless the head speeds agree."""
+        if not self.agrees:
+            raise OptimizationError(
+                f"{what}re-simulation disagrees with the optimizer: v_h {self.swing.head_speed:.6f} m/s on the "
+                f"ordinary path against {self.optimizer_head_speed_m_s:.6f} m/s (relative "
+                f"{self.relative_difference:.1e}, tolerance {self.tolerance:g}); not reported as an optimum"
+            )
+
     def to_dict(self) -> dict[str, Any]:
         imp = self.swing.impact
         return {

@@ -139,6 +139,7 @@ def carry_baseline(
     The surrogate ranks the rows inside its box; the pipeline computes the carry of every row within twice the
     fit error of an action's best, and of every row outside the box, so the best is the pipeline's.
     """
+    from golfswing.analysis.optimize import grid_row_summary
     from golfswing.analysis.sweeps import wrist_action_of
     from golfswing.api import simulate, sweep
     from golfswing.models import build_model
@@ -173,11 +174,7 @@ def carry_baseline(
         k = candidates[np.argmax(exact[candidates])]
         row = grid.iloc[k]
         carry[action] = float(exact[k])
-        rows[action] = {
-            key: (None if row[key] != row[key] else float(row[key]))
-            for key in ("release_deg", "onset_deg", "termination_deg", "head_speed_m_s", "ball_position_m")
-        }
-        rows[action]["carry_m"] = carry[action]
+        rows[action] = {**grid_row_summary(row), "carry_m": carry[action]}
         swings[action] = simulate(params, wrist=wrist_action_of(row), shoulder=shoulder, criterion=criterion)
     return CarryBaseline(carry, rows, swings, int(confirm.sum()))
 
@@ -351,12 +348,7 @@ def optimize_carry(
         surrogate = build_carry_surrogate(surrogate.box.grown(sides), phi, face, model.head_mass, ball, air)
     schedule = schedule_of(carry_problem, solve.solution)
     verification = verify(carry_problem, solve.solution, schedule)
-    if not verification.agrees:
-        raise OptimizationError(
-            f"--objective carry: re-simulation disagrees with the optimizer: v_h {verification.swing.head_speed:.6f} "
-            f"m/s on the ordinary path against {verification.optimizer_head_speed_m_s:.6f} m/s (relative "
-            f"{verification.relative_difference:.1e}, tolerance {verification.tolerance:g}); not reported as an optimum"
-        )
+    verification.require_agreement("--objective carry: ")
     shot = simulate_shot(verification.swing, face, ball, air, ground)
     surrogate_carry = float(surrogate(*np.array(point)[:, None])[0])
     if not abs(shot.carry_m - surrogate_carry) <= CARRY_TOLERANCE_M:

@@ -59,16 +59,21 @@ def grid_baseline(params: ParameterSet, shoulder: TorqueProfile, torque: float, 
         except GolfswingError:
             continue
         speeds[action] = float(row["head_speed_m_s"])
-        rows[action] = {
-            key: (None if row[key] != row[key] else float(row[key]))
-            for key in ("release_deg", "onset_deg", "termination_deg", "head_speed_m_s", "ball_position_m")
-        }
+        rows[action] = grid_row_summary(row)
         swings[action] = simulate(params, wrist=wrist_action_of(row), shoulder=shoulder, criterion=criterion)
     best = max(speeds, key=lambda a: speeds[a])
     baseline = GridBaseline(speeds, rows, best, swings[best], note="Chapter 2 grid searches (eqs 2-10..2-14)")
     object.__setattr__(baseline, "_swings", swings)
     object.__setattr__(baseline, "_sweep", result)  # the grid, for a carry baseline of the same T (optimal_carry)
     return baseline
+
+
+def grid_row_summary(row: Any) -> dict[str, float | None]:
+    """A grid row's wrist timing, head speed and ball position (None for the angles an action has not)."""
+    return {
+        key: (None if row[key] != row[key] else float(row[key]))
+        for key in ("release_deg", "onset_deg", "termination_deg", "head_speed_m_s", "ball_position_m")
+    }
 
 
 def _starts(
@@ -172,12 +177,7 @@ def optimize_swing(
     schedule = schedule_of(problem, solve.solution)
     report(progress, "verify", "re-simulating the optimal torque history on the ordinary path")
     verification = verify(problem, solve.solution, schedule)
-    if not verification.agrees:
-        raise OptimizationError(
-            f"re-simulation disagrees with the optimizer: v_h {verification.swing.head_speed:.6f} m/s on the "
-            f"ordinary path against {verification.optimizer_head_speed_m_s:.6f} m/s (relative "
-            f"{verification.relative_difference:.1e}, tolerance {verification.tolerance:g}); not reported as an optimum"
-        )
+    verification.require_agreement()
     report(progress, "done", f"optimum v_h {verification.optimizer_head_speed_m_s:.4f} m/s, verified")
     return OptimalSwingResult(problem, solve, schedule, verification, grid, time.perf_counter() - started)
 
