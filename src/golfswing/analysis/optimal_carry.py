@@ -281,9 +281,10 @@ def optimize_carry(
     from golfswing.simulation.shot import simulate_shot
 
     if not isinstance(params, RigidParams):
+        why = "a flexible shaft's bent tip turns the face" if params.model == "flexible" else "no face or plane"
         raise ParameterError(
-            f"--objective carry: the rigid model only (the {params.model!r} model's impact, a flexible shaft's "
-            "bent tip, is not in the carry surrogate); use a rigid preset such as lampsa-driver"
+            f"--objective carry: the rigid model only (the {params.model!r} model's impact is not in the carry "
+            f"surrogate: {why}); use a rigid preset such as lampsa-driver"
         )
     started = time.perf_counter()
     face = face or getattr(params, "face", None) or ClubFace()
