@@ -90,6 +90,26 @@ def test_the_carry_optimum_carries_at_least_the_head_speed_optimum_and_the_best_
     assert carry_optimum.head_speed <= speed_optimum.head_speed * (1 + 1e-6)
 
 
+def test_progress_hears_both_solves_in_order_and_a_raising_callback_cancels(speed_optimum):
+    from golfswing.analysis.optimal_carry import optimize_carry
+    from golfswing.params.presets import load_preset
+
+    heard = []
+
+    def stop_at_the_first_carry_iteration(update):
+        heard.append(update)
+        if update.iteration is not None:
+            raise KeyboardInterrupt("cancelled")
+
+    with pytest.raises(KeyboardInterrupt, match="cancelled"):
+        optimize_carry(
+            load_preset("lampsa-driver"), head_speed_optimum=speed_optimum, progress=stop_at_the_first_carry_iteration
+        )
+    assert heard[-1].message.startswith("carry: ") and 0.5 <= heard[-1].fraction <= 1.0
+    fractions = [u.fraction for u in heard]
+    assert fractions == sorted(fractions)
+
+
 def test_the_carry_optimum_re_simulates_on_the_ordinary_path(carry_optimum):
     v = carry_optimum.verification
     assert v.agrees and abs(v.relative_difference) <= 1e-4

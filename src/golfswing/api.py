@@ -757,6 +757,7 @@ def optimize(
             shoulder_power_max_W=shoulder_power_max_W,
             mesh_tolerance=mesh_tolerance,
             baseline=baseline,
+            progress=progress,
         )
     return optimize_swing(
         resolved,

@@ -37,6 +37,7 @@ from golfswing.analysis.carry_surrogate import (
     build_carry_surrogate,
 )
 from golfswing.analysis.optimal import SymbolicSwing, schedule_of, solve_optimal_swing, verify
+from golfswing.analysis.optimal_progress import OptimizationProgress, ProgressCallback, report
 from golfswing.analysis.optimal_result import OptimalSwingResult
 from golfswing.errors import OptimizationError, ParameterError
 from golfswing.models.base import ARM, WRIST
@@ -269,12 +270,14 @@ def optimize_carry(
     ball: Ball | None = None,
     air: Air | None = None,
     head_speed_optimum: OptimalSwingResult | None = None,
+    progress: ProgressCallback | None = None,
 ) -> CarryOptimalSwingResult:
     """The swing of longest carry within the bounds, verified by re-simulation (see the module docstring).
 
     ``head_speed_optimum`` (the head-speed answer of the same parameters, bound, criterion and shoulder) saves
-    its solve.  Raises :class:`~golfswing.errors.OptimizationError` when the solve fails, the box cannot hold the
-    optimum, or the re-simulated head speed or carry disagrees.
+    its solve.  ``progress`` hears of the head-speed solve (the first half of the fraction) and the carry solve
+    (the second), their messages prefixed.  Raises :class:`~golfswing.errors.OptimizationError` when the solve
+    fails, the box cannot hold the optimum, or the re-simulated head speed or carry disagrees.
     """
     from golfswing.analysis.optimize import optimize_swing
     from golfswing.params.rigid import RigidParams
@@ -294,6 +297,7 @@ def optimize_carry(
             params, wrist_torque_max_Nm=wrist_torque_max_Nm, criterion=criterion, ball_position_m=ball_position_m,
             shoulder=shoulder, shoulder_torque_max_Nm=shoulder_torque_max_Nm,
             shoulder_power_max_W=shoulder_power_max_W, mesh_tolerance=mesh_tolerance, baseline=baseline,
+            progress=_part(progress, 0.0, 0.5, "head speed: "),
         )  # fmt: skip
     else:
         head = head_speed_optimum
@@ -335,7 +339,9 @@ def optimize_carry(
     growths = 0
     while True:
         carry_problem = replace(problem, objective="carry", carry=CarryTerms(surrogate))
-        solve = solve_optimal_swing(carry_problem, starts, mesh_tolerance=mesh_tolerance)
+        solve = solve_optimal_swing(
+            carry_problem, starts, mesh_tolerance=mesh_tolerance, progress=_part(progress, 0.5, 1.0, "carry: ")
+        )
         point = impact_point(model, solve.solution.phases[-1].node_states[-1])
         sides = pressed_sides(surrogate.box, point)
         if not sides:
@@ -351,6 +357,7 @@ def optimize_carry(
     verification = verify(carry_problem, solve.solution, schedule)
     verification.require_agreement("--objective carry: ")
     shot = simulate_shot(verification.swing, face, ball, air, ground)
+    report(progress, "done", f"carry optimum {shot.carry_m:.2f} m, verified")
     surrogate_carry = float(surrogate(*np.array(point)[:, None])[0])
     if not abs(shot.carry_m - surrogate_carry) <= CARRY_TOLERANCE_M:
         raise OptimizationError(
@@ -361,6 +368,17 @@ def optimize_carry(
         carry_problem, solve, schedule, verification, head.baseline, time.perf_counter() - started,
         surrogate, surrogate_carry, shot, head, head_shot, grid, growths,
     )  # fmt: skip
+
+
+def _part(progress: ProgressCallback | None, low: float, high: float, prefix: str) -> ProgressCallback | None:
+    """``progress`` for one of the two solves: its fraction mapped onto [low, high], its messages prefixed."""
+    if progress is None:
+        return None
+
+    def hook(update: OptimizationProgress) -> None:
+        progress(replace(update, fraction=low + (high - low) * update.fraction, message=prefix + update.message))
+
+    return hook
 
 
 def comparison_rows(carry: CarryOptimalSwingResult) -> list[dict[str, Any]]:
