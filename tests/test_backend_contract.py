@@ -10,6 +10,7 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 
 import numpy as np
@@ -181,3 +182,57 @@ def test_flexible_kernel_converges_as_the_tolerance_tightens(flexible_models):
     assert errors[-1] < 1e-9
     assert errors[0] > errors[1] > errors[2]
     assert math.isfinite(speeds[-1])
+
+
+# -- the compiled backend of simulate: the same SwingResult --------------------------------------
+@pytest.mark.parametrize("wrist", [NaturalRelease(), PassiveActiveWrist(170.0, WristTorque(10.0, 500.0), 185.0)],
+                         ids=lambda w: w.name)  # fmt: skip
+def test_compiled_simulate_gives_the_reference_result(wrist):
+    params = load_preset("driver")
+    ref = simulate(params, wrist=wrist)
+    ours = simulate(params, wrist=wrist, backend="compiled")
+    assert ours.head_speed == pytest.approx(ref.head_speed, rel=1e-9)  # measured ~1e-15
+    assert [e.name for e in ours.events] == [e.name for e in ref.events if e.name != "breakpoint"]
+    assert ours.to_dict().keys() == ref.to_dict().keys()
+    assert ours.energy.total_work_J == pytest.approx(ref.energy.total_work_J, rel=1e-9)
+    # the histories: the reference path's grid (its stretches start where the switches were located, ~1e-14 s
+    # apart on the two backends), the engine's states on it
+    theirs, mine = ref.to_pandas(), ours.to_pandas()
+    assert list(mine.columns) == list(theirs.columns)
+    assert np.abs(mine.index.to_numpy() - theirs.index.to_numpy()).max() <= 1e-12
+    for column in ("arm_angle_rad", "wrist_rate_rad_s", "q2_m", "head_speed_m_s", "wrist_torque_Nm"):
+        scale = np.abs(theirs[column]).max()
+        assert np.abs(mine[column] - theirs[column]).max() <= 1e-7 * scale, column
+    # between the grid points: the spline of the engine's states against the reference's dense output
+    t = 0.5 * (ref.events[0].time_s + ref.impact.time_s) + 1.234e-4
+    assert ours.state_at(t) == pytest.approx(ref.state_at(t), rel=1e-7, abs=1e-9)
+
+
+def test_compiled_simulate_runs_a_plan_with_a_time_switch():
+    """A hand-made plan (the wrist torque on at a time, not an angle) runs on the kernel as on the reference."""
+    from golfswing.actuation.plan import PhasePlan, Schedule, Trigger, free_phase, natural_release_lock
+
+    params = load_preset("driver")
+    on = Schedule("wrist", WristTorque(8.0, 400.0), "switch", ("free",), Trigger("time", 0.3))
+    plan = PhasePlan((natural_release_lock(), free_phase()), (on,))
+    ref = simulate(params, wrist=plan)
+    ours = simulate(params, wrist=plan, backend="compiled")
+    assert ours.event("wrist_torque_on").time_s == pytest.approx(0.3, abs=1e-12)
+    assert ours.head_speed == pytest.approx(ref.head_speed, rel=1e-9)
+    assert ours.head_speed != pytest.approx(simulate(params).head_speed, rel=1e-4)  # the torque acted
+
+
+def test_compiled_backend_refuses_what_it_cannot_run(invoke):
+    from golfswing.errors import ParameterError
+
+    with pytest.raises(ParameterError, match=r"backend 'compiled'.*flexible models"):
+        simulate(load_preset("lampsa-driver"), backend="compiled")
+    with pytest.raises(ParameterError, match="backend"):
+        simulate(load_preset("driver"), backend="numba")
+    done = invoke("simulate", "--preset", "lampsa-driver", "--backend", "compiled")
+    assert done.code == 2 and "backend 'compiled'" in done.stderr and "Traceback" not in done.stderr
+    done = invoke("simulate", "--model", "flexible", "--backend", "compiled", "--json")
+    assert done.code == 0, done.stderr
+    assert json.loads(done.stdout)["impact"]["head_speed_m_s"] == pytest.approx(
+        simulate(load_preset("driver"), backend="compiled").head_speed, rel=1e-15
+    )

@@ -97,6 +97,7 @@ def simulate(
     shoulder: TorqueProfile | str | float | None = None,
     criterion: str | Criterion | None = None,
     tolerances: Tolerances = Tolerances(),
+    backend: str = "reference",
 ) -> SwingResult:
     """Simulate one downswing to impact (what ``golfswing simulate`` runs).
 
@@ -126,6 +127,10 @@ def simulate(
         at X = 0); None: the parameters' ``impact_criterion``.
     tolerances
         Integrator settings (rtol = atol = 1e-10, DOP853 by default).
+    backend
+        ``reference`` (scipy's solve_ivp, the default) or ``compiled`` (the
+        compiled engine; flexible models of 1..3 shaft modes): the same plan,
+        the same result to ~1e-12, about a hundred times faster.
 
     Returns
     -------
@@ -154,11 +159,14 @@ def simulate(
     options = {"wrist": wrist, "shoulder": shoulder, "criterion": criterion, "tolerances": tolerances}
     named = type(resolved).swing_solver  # a family may solve its own way (the normalized model: in scaled time)
     if named is not None:
+        if backend != "reference":
+            raise ParameterError(f"simulate: backend: {backend!r} runs flexible models; the {resolved.model} model has "
+                                 "only the reference backend")  # fmt: skip
         module, _, function = named.partition(":")
         return getattr(importlib.import_module(module), function)(resolved, **options)  # type: ignore[no-any-return]
     from golfswing.simulation.swing import simulate_swing
 
-    return simulate_swing(build_model(resolved), **options)
+    return simulate_swing(build_model(resolved), **options, backend=backend)
 
 
 @checked()

@@ -32,7 +32,7 @@ from golfswing.cli.options import (
 from golfswing.io import atomic_write
 from golfswing.models import MODEL_TYPES, registry
 from golfswing.params.base import ParameterSet
-from golfswing.simulation.integrate import Tolerances
+from golfswing.simulation.integrate import BACKENDS, Tolerances
 from golfswing.simulation.result import SwingResult
 
 
@@ -85,6 +85,14 @@ def swing_options(function: Callable[..., Any]) -> Callable[..., Any]:
             show_default=True,
             help="Integrator relative tolerance.",
         ),
+        click.option(
+            "--backend",
+            type=click.Choice(list(BACKENDS)),
+            default="reference",
+            show_default=True,
+            help="Who integrates the swing: scipy's solve_ivp (reference) or the compiled engine (compiled; "
+            "flexible models of 1..3 shaft modes, the same result ~100x faster).",
+        ),
     )(function)
 
 
@@ -116,6 +124,10 @@ def swing_inputs(options: dict[str, Any]) -> tuple[ParameterSet, WristAction | P
 def swing_from_options(options: dict[str, Any]) -> SwingResult:
     """The swing that :func:`swing_options`' values describe."""
     if wants_normalized(options):
+        if options.get("backend", "reference") != "reference":
+            raise click.UsageError(
+                "--backend compiled: runs flexible models; the normalized model has only the reference"
+            )
         return normalized_swing_from_options(options)
     params, wrist, shoulder = swing_inputs(options)
     with reported_as({"hold=True": "--hold-table-ends"}):
@@ -125,6 +137,7 @@ def swing_from_options(options: dict[str, Any]) -> SwingResult:
             shoulder=shoulder,
             criterion=options["criterion"],
             tolerances=tolerances_option(options["rtol"]),
+            backend=options.get("backend", "reference"),
         )
 
 

@@ -5,68 +5,55 @@ The equations are the generated numba functions of the flexible model
 path's :class:`~golfswing.models.flexible.FlexibleSwingModel` calls), solved
 for the accelerations with the held coordinates held (the generated ``solve``);
 the integrator is :mod:`golfswing.simulation.engine` (scipy's DOP853 numerics,
-events as roots on the dense output).  :class:`FlexibleKernel` runs the same
-phases as the reference phase machine (:func:`golfswing.simulation.swing.simulate_swing`)
-for NW, PW, AW and PAW:
+events as roots on the dense output).
 
-1. the locked wrist (held coordinate 1, its holding torque from the solve)
-   until the natural release, where the holding torque falls through 0
-   (for PW and PAW on to the release angle, refused past the torque limit -T);
-2. the free wrist to impact by the criterion (eq 3-35 maximum of v_h,
-   vertical shaft, or the head at X = 0); the wrist torque of AW and PAW
-   switches on and off at arm angles; the wrist stopper (Chapter 5) stops
-   beta' by a plastic impulse (:func:`~golfswing.models.base.plastic_stop`)
-   and holds the wrist until its torque would have to pull.
-
-Each phase is one compiled run that stops at the first of its switching
-events; the phase machine here restarts it with the new held mask and wrist
-torque, as the reference path restarts solve_ivp.  Time breakpoints of the
-torques end a step exactly but do not restart the integrator.  The state is the
-reference path's, [q, q', W_shoulder, W_wrist, E_dissipated].
+What happens during the swing is the phase plan's
+(:mod:`golfswing.actuation.plan`): :class:`KernelMachine` is the one phase
+machine (:class:`~golfswing.simulation.phases.PhaseMachine`, the reference
+path's too) with this kernel as its backend.  Each stretch is one compiled
+run that stops at the first of its watched events (arm and wrist angles,
+times, the holding torque of the locked wrist, the stopper, the impact
+criterion: eq 3-35 maximum of v_h, vertical shaft, or the head at X = 0);
+the machine restarts it with the new held mask and wrist torque, as the
+reference path restarts solve_ivp.  Time breakpoints of the torques end a
+step exactly but do not restart the integrator.  The state is the reference
+path's, [q, q', W_shoulder, W_wrist, E_dissipated].
 
 Shoulder torques: constant, ramp, trapezoid and tables; the wrist torque a
-step or a ramp (:class:`~golfswing.actuation.wrist.WristTorque`).  Measured
-wrist profiles, arms that start by falling back, and more than three shaft
-modes are for the reference path (:func:`kernel_supports` says which).
+step or a ramp (:class:`~golfswing.actuation.wrist.WristTorque`) or a
+constant, ramp, trapezoid or held table.  Plans that hold other coordinates
+than the wrist, arms that start by falling back, and more than three shaft
+modes are for the reference path (:class:`KernelUnsupported`;
+:func:`kernel_supports` says which wrist actions the studies may send).
+
+:func:`simulate_compiled` is ``golfswing.simulate(..., backend="compiled")``:
+the same :class:`~golfswing.simulation.result.SwingResult` as the reference
+path, its histories from the engine's dense output on the reference path's
+output grid (every 0.5 ms from each stretch's start, and its end).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from numba import njit
 from numpy.typing import NDArray
 
+from golfswing.actuation.plan import PhasePlan, PhaseSpec, Trigger, compile_plan
 from golfswing.actuation.profiles import Constant, PiecewiseLinear, Ramp, TableEnded, TorqueProfile, Trapezoid
-from golfswing.actuation.wrist import (
-    ActiveWrist,
-    NaturalRelease,
-    PassiveActiveWrist,
-    PassiveWrist,
-    WristAction,
-    WristTorque,
-)
+from golfswing.actuation.wrist import ActiveWrist, NaturalRelease, PassiveActiveWrist, PassiveWrist, WristTorque
 from golfswing.analysis.criteria import Criterion, get_criterion
-from golfswing.errors import (
-    ActuationError,
-    ImpactNotReached,
-    ParameterError,
-    ReleaseNotReached,
-    SwingError,
-    TorqueLimitExceeded,
-    TorqueTooWeak,
-)
-from golfswing.models.base import ARM, WRIST, plastic_stop
+from golfswing.errors import ParameterError, SwingError, TorqueTooWeak
+from golfswing.models.base import ARM, WRIST
 from golfswing.models.flexible import FlexibleSwingModel
-from golfswing.models.generated import flexible_m1_eom as _m1
-from golfswing.models.generated import flexible_m2_eom as _m2
-from golfswing.models.generated import flexible_m3_eom as _m3
 from golfswing.simulation.engine import EventTable, Outcome, Role, Start, check_outcome
-from golfswing.simulation.engine import dop853 as _engine
-from golfswing.simulation.result import Impact, impact_summary
+from golfswing.simulation.flexible_binding import CRITERION_KIND, EV_ARM, EV_ARM_RATE, EV_HOLD, EV_TIME, EV_WRIST, RUNS
+from golfswing.simulation.integrate import Segment, Tolerances
+from golfswing.simulation.phases import TWO_PI, Channel, Held, PhaseMachine, TorqueLaw
+from golfswing.simulation.result import Impact, Phase, SwingResult, impact_summary
 
 if TYPE_CHECKING:
     from golfswing.analysis.energy import EnergySummary
@@ -74,171 +61,6 @@ if TYPE_CHECKING:
 MAX_MODES = 3  # the committed generated modules
 MAX_STEPS = 400_000  # trial steps per phase
 MAX_PHASES = 1000  # guards against a chattering stopper
-TWO_PI = 2.0 * math.pi
-
-# Event kinds of this binding.
-EV_ARM, EV_HOLD, EV_MAXIMUM, EV_VERTICAL, EV_STANCE, EV_ARM_RATE, EV_WRIST = range(7)
-CRITERION_KIND = {"maximum": EV_MAXIMUM, "vertical": EV_VERTICAL, "stance-center": EV_STANCE}
-
-
-# -- the equations ---------------------------------------------------------------------
-@njit(cache=True, nogil=True, inline="always")
-def _schedule(times, values, t):
-    """Linear interpolation in (times, values), holding the end values outside."""
-    last = times.shape[0] - 1
-    if t <= times[0]:
-        return values[0]
-    if t >= times[last]:
-        return values[last]
-    i = 0
-    while times[i + 1] < t:
-        i += 1
-    return values[i] + (values[i + 1] - values[i]) * (t - times[i]) / (times[i + 1] - times[i])
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _solve(solve, args, t, Q, dQ):
-    """(q'', holding torques, shoulder torque, acting wrist torque) at t for coordinates Q, rates dQ (tuples).
-
-    args = (p, held, shoulder_times, shoulder_values, wrist_times, wrist_values, wrist_on, extra);
-    a held wrist takes no applied torque (the lock or stopper supplies it), as in the reference path.
-    """
-    p, held, st, sv, wt, wv, wrist_on, extra = args
-    tau_s = _schedule(st, sv, t)
-    tau_w = _schedule(wt, wv, t) if wrist_on and not held[WRIST] else 0.0
-    dd, hold = solve(Q, dQ, p, (tau_s, tau_w), held, extra)
-    return dd, hold, tau_s, tau_w
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _rhs(solve, dissipation, n, args, t, Q, dQ, out):
-    """d/dt [q, q', W_shoulder, W_wrist, E]: the power of each torque, a held coordinate's holding torque included."""
-    held = args[1]
-    dd, hold, tau_s, tau_w = _solve(solve, args, t, Q, dQ)
-    for i in range(n):
-        out[i] = dQ[i]
-        out[n + i] = dd[i]
-    shoulder_power = tau_s * dQ[ARM]
-    wrist_power = tau_w * dQ[WRIST]
-    if held[ARM]:
-        shoulder_power += hold[ARM] * dQ[ARM]
-    if held[WRIST]:
-        wrist_power += hold[WRIST] * dQ[WRIST]
-    out[2 * n] = shoulder_power
-    out[2 * n + 1] = wrist_power
-    out[2 * n + 2] = dissipation(Q, dQ, args[0])
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _event(solve, head_acceleration, head_position, club_angle, args, kind, t, Q, dQ, ddQ, exact):
-    """The binding's events at (t, Q, dQ); ddQ are the accelerations there when ``exact``."""
-    if kind == EV_ARM:
-        return Q[ARM]
-    if kind == EV_WRIST:
-        return Q[WRIST]
-    if kind == EV_ARM_RATE:
-        return dQ[ARM]
-    if kind == EV_VERTICAL:
-        return club_angle(Q, args[0]) - 1.5 * math.pi
-    if kind == EV_STANCE:
-        return head_position(Q, args[0])[0]
-    if kind == EV_MAXIMUM and exact:
-        return head_acceleration(Q, dQ, ddQ, args[0])[0]
-    dd, hold, _, _ = _solve(solve, args, t, Q, dQ)
-    if kind == EV_HOLD:
-        # the torque the lock or stopper supplies beyond the applied wrist torque (N m); the phase's wrist
-        # schedule is the torque that would act on the free wrist (0 while the wrist is locked)
-        return hold[WRIST] - (_schedule(args[4], args[5], t) if args[6] else 0.0)
-    return head_acceleration(Q, dQ, dd, args[0])[0]
-
-
-# Tuples, not slices, carry the coordinates into the generated equations: no reference counting per call.
-@njit(cache=True, nogil=True, inline="always")
-def _t3(a, o):
-    return (a[o], a[o + 1], a[o + 2])
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _t4(a, o):
-    return (a[o], a[o + 1], a[o + 2], a[o + 3])
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _t5(a, o):
-    return (a[o], a[o + 1], a[o + 2], a[o + 3], a[o + 4])
-
-
-# One thin set of entry points per committed module: numba caches a function only when the equations
-# it calls are globals, not values.  The right-hand side and the events stay separate functions (not
-# inlined into the engine as the rigid binding's are): the flexible solve is large, and one copy of it
-# per call site made the compile take many minutes for no measurable speed.
-@njit(cache=True, nogil=True)
-def _rhs_m1(args, t, y, out):
-    _rhs(_m1.solve, _m1.dissipation_power, 3, args, t, _t3(y, 0), _t3(y, 3), out)
-
-
-@njit(cache=True, nogil=True)
-def _event_m1(args, kind, t, y, K, row):
-    ddq = _t3(K[row], 3) if row >= 0 else (0.0, 0.0, 0.0)
-    return _event(
-        _m1.solve, _m1.head_acceleration, _m1.head_position, _m1.club_angle,
-        args, kind, t, _t3(y, 0), _t3(y, 3), ddq, row >= 0,
-    )  # fmt: skip
-
-
-@njit(cache=True, nogil=True)
-def _run_m1(args, t0, y0, h0, t_max, breaks, events, levels, cross_t, cross_y, cross_h, tol, max_steps):
-    return _engine.integrate(
-        _rhs_m1, _event_m1, args, 9, t0, y0, h0, t_max, breaks, events, levels, cross_t, cross_y, cross_h,
-        tol, max_steps,
-    )  # fmt: skip
-
-
-@njit(cache=True, nogil=True)
-def _rhs_m2(args, t, y, out):
-    _rhs(_m2.solve, _m2.dissipation_power, 4, args, t, _t4(y, 0), _t4(y, 4), out)
-
-
-@njit(cache=True, nogil=True)
-def _event_m2(args, kind, t, y, K, row):
-    ddq = _t4(K[row], 4) if row >= 0 else (0.0, 0.0, 0.0, 0.0)
-    return _event(
-        _m2.solve, _m2.head_acceleration, _m2.head_position, _m2.club_angle,
-        args, kind, t, _t4(y, 0), _t4(y, 4), ddq, row >= 0,
-    )  # fmt: skip
-
-
-@njit(cache=True, nogil=True)
-def _run_m2(args, t0, y0, h0, t_max, breaks, events, levels, cross_t, cross_y, cross_h, tol, max_steps):
-    return _engine.integrate(
-        _rhs_m2, _event_m2, args, 11, t0, y0, h0, t_max, breaks, events, levels, cross_t, cross_y, cross_h,
-        tol, max_steps,
-    )  # fmt: skip
-
-
-@njit(cache=True, nogil=True)
-def _rhs_m3(args, t, y, out):
-    _rhs(_m3.solve, _m3.dissipation_power, 5, args, t, _t5(y, 0), _t5(y, 5), out)
-
-
-@njit(cache=True, nogil=True)
-def _event_m3(args, kind, t, y, K, row):
-    ddq = _t5(K[row], 5) if row >= 0 else (0.0, 0.0, 0.0, 0.0, 0.0)
-    return _event(
-        _m3.solve, _m3.head_acceleration, _m3.head_position, _m3.club_angle,
-        args, kind, t, _t5(y, 0), _t5(y, 5), ddq, row >= 0,
-    )  # fmt: skip
-
-
-@njit(cache=True, nogil=True)
-def _run_m3(args, t0, y0, h0, t_max, breaks, events, levels, cross_t, cross_y, cross_h, tol, max_steps):
-    return _engine.integrate(
-        _rhs_m3, _event_m3, args, 13, t0, y0, h0, t_max, breaks, events, levels, cross_t, cross_y, cross_h,
-        tol, max_steps,
-    )  # fmt: skip
-
-
-_RUNS = {1: _run_m1, 2: _run_m2, 3: _run_m3}
 
 
 # -- torque schedules ------------------------------------------------------------------------
@@ -289,7 +111,7 @@ class KernelUnsupported(NotImplementedError):
     """A swing the compiled flexible kernel does not run (the reference path does): not an error of the swing."""
 
 
-# -- the phase machine ----------------------------------------------------------------------
+# -- the swing's results ---------------------------------------------------------------------
 @dataclass(frozen=True)
 class KernelEvent:
     """A switch of the swing: its name (as :class:`~golfswing.simulation.result.SwingEvent`), time (s) and state."""
@@ -337,6 +159,41 @@ class KernelSwing:
         }
 
 
+@dataclass(frozen=True, eq=False)
+class GridDense:
+    """A stretch's states on the output grid (from the engine's dense output), interpolated between its points.
+
+    Evaluated at the grid's own times it gives the engine's states (to the
+    1e-14 s the engine locates a grid time to); between them a quintic
+    interpolating spline (built on first use).
+    """
+
+    times: NDArray[np.float64]
+    states: NDArray[np.float64]  # (len(times), state size)
+
+    def __call__(self, t: float | NDArray[np.float64]) -> NDArray[np.float64]:
+        spline = self.__dict__.get("_spline")
+        if spline is None:
+            from scipy.interpolate import make_interp_spline
+
+            spline = make_interp_spline(self.times, self.states, k=min(5, len(self.times) - 1))
+            object.__setattr__(self, "_spline", spline)
+        return np.asarray(spline(t)).T
+
+
+@dataclass(frozen=True, eq=False)
+class CompiledLaw:
+    """A wrist torque law of time (N m) with its compiled form: (times s, torques N m) interpolated linearly."""
+
+    law: Callable[[float], float]
+    times: NDArray[np.float64]
+    values: NDArray[np.float64]
+
+    def __call__(self, t: float) -> float:
+        return self.law(t)
+
+
+# -- the compiled binding -----------------------------------------------------------------------
 @dataclass
 class FlexibleKernel:
     """The compiled flexible model bound to one model, shoulder torque, criterion and tolerance."""
@@ -348,14 +205,13 @@ class FlexibleKernel:
     atol: float = 1e-10
     t_max: float = 3.0
     max_steps: int = MAX_STEPS
-    _events: list[KernelEvent] = field(default_factory=list, init=False, repr=False)
 
     def __post_init__(self) -> None:
         if not isinstance(self.model, FlexibleSwingModel) or self.model.n_modes > MAX_MODES:
             raise KernelUnsupported(f"the flexible kernel runs flexible models of 1..{MAX_MODES} modes")
         self.criterion = get_criterion(self.criterion)
         self.n = self.model.n_dof
-        self.run = _RUNS[self.model.n_modes]
+        self.run = RUNS[self.model.n_modes]
         st, sv, defined = shoulder_schedule(self.shoulder)
         self.shoulder_times, self.shoulder_values = st, sv
         self.t_end = min(self.t_max, defined)
@@ -364,6 +220,7 @@ class FlexibleKernel:
         self.held_free = np.zeros(self.n, dtype=np.bool_)
         self.held_wrist = self.model.held_mask([WRIST])
         self.no_wrist = (np.array([0.0]), np.array([0.0]))
+        self.arm_limit = math.inf
         identity = np.eye(2)
         if not (np.array_equal(self.model.drive, identity) and np.array_equal(self.model.actuation[:2], identity)):
             raise KernelUnsupported(
@@ -375,7 +232,7 @@ class FlexibleKernel:
         wt, wv = wrist if wrist is not None else self.no_wrist
         return (self.model.p, held, self.shoulder_times, self.shoulder_values, wt, wv, wrist is not None, self.extra)
 
-    def _torques(self, t: float, wrist: tuple[NDArray, NDArray] | None) -> tuple[float, float]:
+    def torques(self, t: float, wrist: tuple[NDArray, NDArray] | None) -> tuple[float, float]:
         """Shoulder torque and the wrist schedule's torque at t (N m), as the compiled schedules give them."""
         tau_w = 0.0 if wrist is None else float(np.interp(t, *wrist))
         return float(np.interp(t, self.shoulder_times, self.shoulder_values)), tau_w
@@ -386,7 +243,7 @@ class FlexibleKernel:
         Off the compiled path (a few calls per swing): the model's own compiled equations.
         """
         n = self.n
-        tau_s, tau_w = self._torques(t, wrist)
+        tau_s, tau_w = self.torques(t, wrist)
         return float(self.model.accelerations(y[:n], y[n : 2 * n], tau_s, 0.0, True)[1]) - tau_w
 
     def phase(
@@ -397,11 +254,15 @@ class FlexibleKernel:
         wrist: tuple[NDArray, NDArray] | None,
         switches: list[tuple[str, int, int, float]],
         h0: float = 0.0,
-    ) -> tuple[str | None, float, NDArray[np.float64], float]:
+        sample_dt: float | None = None,
+    ) -> tuple[str | None, float, NDArray[np.float64], float, tuple[NDArray, NDArray] | None]:
         """Integrate from (t0, y0) until the first of ``switches`` (name, kind, direction, level) or the end.
 
-        Every phase also stops where the arm stalls or passes a full turn.  Returns
-        (name of the switch or None at the time limit, time, state, last step size).
+        Every phase also stops where the arm stalls or passes a full turn.  With
+        ``sample_dt`` (s) the states at t0 + k sample_dt on the way are kept
+        (the reference path's output grid of the stretch).  Returns (name of
+        the switch or None at the time limit, time, state, last step size,
+        (grid times, states) or None).
         """
         table = EventTable()
         names = []
@@ -412,6 +273,9 @@ class FlexibleKernel:
         ]:
             table.add(kind, direction, Role.STOP, level, Start.CROSS)
             names.append(name)
+        grid = None
+        if sample_dt is not None:
+            grid = table.add(EV_TIME, +1, Role.RECORD, np.arange(t0, self.t_end, sample_dt)[1:].tolist())
         events, levels = table.arrays()
         cross_t, cross_h = np.empty(len(levels)), np.empty(len(levels))
         cross_y = np.empty((len(levels), len(y0)))
@@ -421,183 +285,217 @@ class FlexibleKernel:
             events, levels, cross_t, cross_y, cross_h, (self.rtol, self.atol), self.max_steps,
         )  # fmt: skip
         outcome = check_outcome(status, f"the flexible kernel's swing at t = {t0:.4f} s")
+        samples = None
+        if grid is not None:
+            times = cross_t[grid]
+            kept = np.isfinite(times) & (times < t_end)
+            samples = (times[kept], cross_y[grid][kept])
         if outcome is Outcome.STOPPED:
-            return names[stop], float(t_end), cross_y[stop].copy(), float(last_h)
+            return names[stop], float(t_end), cross_y[stop].copy(), float(last_h), samples
         if outcome is Outcome.TIME_UP and self.t_end < self.t_max and t_end >= self.t_end:
             profile = self.shoulder
             raise TableEnded(
                 f"{getattr(profile, 'source', 'table')}: the torque table ends at {self.t_end:g} s but the swing "
                 "needs more time before impact; extend the table, or hold its end values (--hold-table-ends, hold=True)"
             )
-        return None, float(t_end), np.full(len(y0), np.nan), float(last_h)
-
-    def record(self, name: str, t: float, y: NDArray[np.float64]) -> None:
-        self._events.append(KernelEvent(name, float(t), y.copy()))
+        return None, float(t_end), np.full(len(y0), np.nan), float(last_h), samples
 
     # -- the swing ---------------------------------------------------------------------------
-    def swing(self, wrist: WristAction = NaturalRelease()) -> KernelSwing:
-        """One swing with ``wrist`` to impact; raises the reference path's SwingError subclasses."""
-        model = self.model
-        q0, qd0 = model.initial_state()
-        self.q0_arm = float(q0[ARM])
-        self.arm_limit = self.q0_arm + TWO_PI
-        y0 = np.concatenate([q0, qd0, np.zeros(3)])
-        self._events = []
-        start_acc = float(model.accelerations(q0, qd0, self._torques(0.0, None)[0], 0.0, True)[0][ARM])
-        if qd0[ARM] <= 0.0 and start_acc <= 0.0 and isinstance(self.shoulder, Constant):
-            raise TorqueTooWeak(
-                f"the shoulder torque {self.shoulder(0.0):.4g} N m is too weak to start the downswing "
-                f"(initial arm acceleration {start_acc:.4g} rad/s^2)"
-            )
-        if qd0[ARM] < 0.0 or (qd0[ARM] <= 0.0 and start_acc < 0.0):
-            raise KernelUnsupported("the arm starts by falling back: the reference path follows that")
-        t, y = self.locked_stage(wrist, 0.0, y0)
-        return self.free_stage(wrist, t, y, y0)
+    def machine(self, wrist: object = NaturalRelease(), sample_dt: float | None = None) -> KernelMachine:
+        """The phase machine that runs ``wrist`` (a wrist action or a plan) on this kernel."""
+        plan = compile_plan(wrist)
+        if plan.schedule("shoulder") is None:
+            plan = plan.with_shoulder(self.shoulder)
+        elif plan.schedule("shoulder").torque != self.shoulder:  # type: ignore[union-attr]
+            raise KernelUnsupported("the plan's shoulder torque is not the one this kernel is bound to")
+        return KernelMachine(self.model, plan, self.criterion, self.t_max, kernel=self, sample_dt=sample_dt)
 
-    def _advance(self, t, y, held, wrist, switches):
-        name, t, y, _ = self.phase(t, y, held, wrist, switches)
+    def swing(self, wrist: object = NaturalRelease()) -> KernelSwing:
+        """One swing with ``wrist`` (a wrist action or a phase plan) to impact.
+
+        Raises the reference path's SwingError subclasses; KernelUnsupported for
+        a plan the kernel cannot run.
+        """
+        machine = self.machine(wrist)
+        y0, t, y = machine.execute()
+        n, model = self.n, self.model
+        tau_s, tau_w = self.torques(t, _compiled_schedule(machine.impact_wrist_torque))
+        qdd, _ = model.accelerations(y[:n], y[n : 2 * n], tau_s, tau_w, WRIST in machine.impact_held)
+        impact, energy = impact_summary(model, self.criterion, y0, t, y, qdd)
+        return KernelSwing(model, self.criterion, y0, y, impact, energy, tuple(machine.kernel_events))
+
+
+def _compiled_schedule(law: object) -> tuple[NDArray, NDArray] | None:
+    return (law.times, law.values) if isinstance(law, CompiledLaw) else None
+
+
+@dataclass
+class KernelMachine(PhaseMachine):
+    """The phase machine (:class:`~golfswing.simulation.phases.PhaseMachine`) with the compiled kernel as backend.
+
+    Each stretch is one run of the engine that stops at the first of its
+    watched events (angle, time and holding-torque triggers, the stopper,
+    the impact criterion); the machine restarts it with the new held mask
+    and wrist torque.  With ``sample_dt`` it also keeps every stretch's
+    states on the reference path's output grid, as
+    :class:`~golfswing.simulation.result.Phase` stretches for a SwingResult.
+    """
+
+    kernel: FlexibleKernel | None = None
+    sample_dt: float | None = None
+    kernel_events: list[KernelEvent] = field(default_factory=list)
+    segments: list[Phase] = field(default_factory=list)
+    runs: int = 0
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        for phase in self.plan.phases:
+            if not self.held_sets[phase.name] <= {WRIST}:
+                raise KernelUnsupported(f"phase {phase.name!r}: the kernel holds the wrist only")
+
+    @property
+    def fast(self) -> FlexibleKernel:
+        assert self.kernel is not None
+        return self.kernel
+
+    def record(self, name: str, t: float, y: NDArray[np.float64]) -> None:
+        super().record(name, t, y)
+        self.kernel_events.append(KernelEvent(name, float(t), y.copy()))
+
+    def start(self) -> NDArray[np.float64]:
+        y0 = super().start()
+        self.fast.arm_limit = self.q0_arm + TWO_PI
+        n = self.n
+        if y0[n + ARM] < 0.0 or (y0[n + ARM] <= 0.0 and self.start_acceleration < 0.0):
+            raise KernelUnsupported("the arm starts by falling back: the reference path follows that")
+        return y0
+
+    def initial_acceleration(self, q0: NDArray, qd0: NDArray) -> float:
+        self.start_acceleration = float(
+            self.model.accelerations(q0, qd0, self.fast.torques(0.0, None)[0], 0.0, True)[0][ARM]
+        )
+        return self.start_acceleration
+
+    # -- the events of a stretch -------------------------------------------
+    def trigger_watch(self, name: str, trigger: Trigger, held: Held) -> tuple[str, int, int, float]:
+        if trigger.kind == "time":
+            return name, EV_TIME, trigger.direction, trigger.value
+        i = self.index[trigger.coordinate]
+        if trigger.kind == "angle" and i in (ARM, WRIST):
+            return name, EV_ARM if i == ARM else EV_WRIST, trigger.direction, math.radians(trigger.value)
+        if trigger.kind == "holding_torque" and i == WRIST and WRIST in held:
+            return name, EV_HOLD, trigger.direction, trigger.value
+        raise KernelUnsupported(f"the kernel watches no {trigger.describe()}")
+
+    def impact_watch(self, held: Held, wrist_torque: TorqueLaw) -> tuple[str, int, int, float]:
+        return "impact", CRITERION_KIND[self.criterion.name], self.criterion.direction, 0.0
+
+    def stopper_watch(self, angle_rad: float) -> tuple[str, int, int, float]:
+        return "stopper", EV_WRIST, -1, angle_rad
+
+    def stopper_release_watch(self, held: Held, wrist_torque: TorqueLaw) -> tuple[str, int, int, float]:
+        return "stopper_release", EV_HOLD, -1, 0.0
+
+    def wrist_law(self, channel: Channel | None, phase: PhaseSpec) -> TorqueLaw:
+        law = super().wrist_law(channel, phase)
+        if channel is None or not channel.acting(phase):
+            return law
+        schedule = channel.schedule
+        torque = schedule.torque
+        if isinstance(torque, WristTorque):
+            times, values = wrist_schedule(torque, 0.0)
+        else:
+            try:
+                times, values, defined = shoulder_schedule(torque)  # type: ignore[arg-type]
+            except ParameterError:
+                raise KernelUnsupported(f"the kernel takes no wrist torque {torque!r}") from None
+            if defined < math.inf:
+                raise KernelUnsupported("the kernel takes no wrist torque table that ends")
+        if schedule.clock == "switch":
+            times = times + channel.on_since
+        return CompiledLaw(law, times, values)
+
+    def holding_torque_at(self, held: Held, coordinate: int, t: float, y: NDArray[np.float64]) -> float:
+        if held == {WRIST} and coordinate == WRIST:
+            return self.fast.holding_torque(t, y)
+        raise KernelUnsupported("the kernel holds the wrist only")
+
+    def stopper_holds(self, held: Held, wrist_torque: TorqueLaw, t: float, y: NDArray[np.float64]) -> bool:
+        return self.fast.holding_torque(t, y, _compiled_schedule(wrist_torque)) >= 0.0
+
+    # -- integration of one stretch ----------------------------------------
+    def advance(
+        self, t: float, y: NDArray[np.float64], held: Held, wrist_torque: TorqueLaw, watches: list[Any]
+    ) -> tuple[str | None, float, NDArray[np.float64]]:
+        kernel = self.fast
+        mask = kernel.held_wrist if WRIST in held else kernel.held_free
+        schedule = _compiled_schedule(wrist_torque)
+        if schedule is not None and any(w[1] == EV_HOLD and w[0] != "stopper_release" for w in watches):
+            # the compiled holding torque counts the acting wrist torque as the stopper's release does
+            raise KernelUnsupported("the kernel watches no holding torque while a wrist torque acts")
+        self.runs += 1
+        if self.runs > MAX_PHASES:
+            raise SwingError(f"the swing needs more than {MAX_PHASES} phases by t = {t:.4f} s: giving up")
+        t0, y0 = t, y
+        name, t, y, _, samples = kernel.phase(t, y, mask, schedule, watches, sample_dt=self.sample_dt)
+        if samples is not None and name is not None:  # (a run that timed out fails the swing)
+            times = np.concatenate([[t0], samples[0], [t]])
+            dense = GridDense(times, np.vstack([y0, samples[1], y]))
+            segment = Segment(t0, t, y0, y, dense, name, 0)
+            self.segments.append(Phase(segment, WRIST in held, wrist_torque, tuple(sorted(held))))
         if name == "arm_stalled":
             raise TorqueTooWeak(
                 f"the arm stops at t = {t:.4f} s, arm angle {math.degrees(y[ARM]):.2f} deg, before impact"
             )
         return name, t, y
 
-    def locked_stage(self, wrist: WristAction, t: float, y: NDArray[np.float64]) -> tuple[float, NDArray]:
-        held = self.held_wrist
-        natural = ("natural_release", EV_HOLD, -1, 0.0)
-        natural_done = self.holding_torque(t, y) < 0.0
-        if natural_done:
-            self.record("natural_release", t, y)
-        if isinstance(wrist, (PassiveWrist, PassiveActiveWrist)):
-            release = math.radians(wrist.release_deg)
-            limit = wrist.torque_limit_Nm
-            if release <= y[ARM]:
-                raise SwingError(
-                    f"release angle {wrist.release_deg} deg: must be after the initial arm angle "
-                    f"{math.degrees(y[ARM]):.2f} deg"
-                )
-            while True:
-                switches = [("torque_limit", EV_HOLD, -1, -limit), ("release", EV_ARM, +1, release)]
-                if not natural_done:
-                    switches.insert(0, natural)
-                name, t, y = self._advance(t, y, held, None, switches)
-                if name == "natural_release":
-                    self.record(name, t, y)
-                    natural_done = True
-                    continue
-                if name == "release":
-                    if not natural_done:
-                        raise SwingError(
-                            f"release angle {wrist.release_deg} deg comes before the natural release "
-                            "point: the wrist would have to be pushed open (use NW or a later release)"
-                        )
-                    self.record("release", t, y)
-                    return t, y
-                if name == "torque_limit":
-                    raise TorqueLimitExceeded(
-                        f"holding the wrist locked needs more than {limit:g} N m at arm angle "
-                        f"{math.degrees(y[ARM]):.2f} deg, before the release at {wrist.release_deg} deg"
-                    )
-                raise ReleaseNotReached(f"the arm never reaches the release angle {wrist.release_deg} deg")
-        if not natural_done:
-            name, t, y = self._advance(t, y, held, None, [natural])
-            if name != "natural_release":
-                raise ReleaseNotReached("the holding torque never turns negative: no natural release")
-            self.record("natural_release", t, y)
-        self.record("release", t, y)
-        return t, y
 
-    def free_stage(self, wrist: WristAction, t: float, y: NDArray[np.float64], y0: NDArray) -> KernelSwing:
-        model, n, criterion = self.model, self.n, self.criterion
-        if criterion.name == "vertical" and model.club_angle(y[:n]) >= 1.5 * math.pi:
-            raise ImpactNotReached(
-                f"the release at arm angle {math.degrees(y[ARM]):.2f} deg comes after the shaft "
-                "passed vertical: release too late for the vertical criterion"
-            )
-        torque, onset, termination = _window(wrist, float(y[ARM]))
-        schedule = None  # the wrist torque while on: (times, values)
-        finished = False
-        if torque is not None:
-            if termination is not None and y[ARM] >= termination:
-                finished = True
-            elif onset is not None and y[ARM] >= onset:
-                schedule = self.switch_on(torque, t, y)
-        stopper = model.stopper_angle
-        held_by_stopper = False
-        impact_switch = ("impact", CRITERION_KIND[criterion.name], criterion.direction, 0.0)
-        for _ in range(MAX_PHASES):
-            held = self.held_wrist if held_by_stopper else self.held_free
-            switches = [impact_switch]
-            if held_by_stopper:
-                switches.append(("stopper_release", EV_HOLD, -1, 0.0))
-            elif stopper is not None:
-                switches.append(("stopper", EV_WRIST, -1, stopper))
-            if torque is not None and not finished:
-                if schedule is None and onset is not None:
-                    switches.append(("wrist_torque_on", EV_ARM, +1, onset))
-                elif schedule is not None and termination is not None:
-                    switches.append(("wrist_torque_off", EV_ARM, +1, termination))
-            name, t, y = self._advance(t, y, held, schedule, switches)
-            if name == "impact":
-                self.record("impact", t, y)
-                tau_s, tau_w = self._torques(t, schedule)
-                qdd, _ = model.accelerations(y[:n], y[n : 2 * n], tau_s, tau_w, held_by_stopper)
-                impact, energy = impact_summary(model, criterion, y0, t, y, qdd)
-                return KernelSwing(model, criterion, y0, y, impact, energy, tuple(self._events))
-            if name == "stopper":
-                after, _, lost = plastic_stop(model, y[:n], y[n : 2 * n], WRIST)
-                y = y.copy()
-                y[n : 2 * n] = after
-                y[2 * n + 2] += lost
-                self.record("stopper_contact", t, y)
-                held_by_stopper = self.holding_torque(t, y, schedule) >= 0.0
-                if not held_by_stopper:
-                    self.record("stopper_release", t, y)
-                continue
-            if name == "stopper_release":
-                held_by_stopper = False
-                self.record(name, t, y)
-                continue
-            if name == "wrist_torque_on":
-                schedule = self.switch_on(torque, t, y)
-                continue
-            if name == "wrist_torque_off":
-                finished = True
-                schedule = None
-                self.record(name, t, y)
-                continue
-            raise ImpactNotReached(
-                f"no impact by the {criterion.name} criterion ({criterion.description}) before t = {self.t_end:.3f} s"
-            )
-        raise SwingError(f"the swing needs more than {MAX_PHASES} phases: giving up")
-
-    def switch_on(self, torque: WristTorque, t: float, y: NDArray) -> tuple[NDArray, NDArray]:
-        self.record("wrist_torque_on", t, y)
-        return wrist_schedule(torque, t)
+#: The output grid of a compiled SwingResult's histories (s): :meth:`SwingResult.sample`'s default step.
+SAMPLE_DT = 5e-4
 
 
-def _window(wrist: WristAction, released: float) -> tuple[WristTorque | None, float | None, float | None]:
-    """(torque, onset rad or None = on from the release, termination rad or None) of the free wrist."""
-    if isinstance(wrist, ActiveWrist):
-        if wrist.onset_deg is None:
-            onset = released
-        else:
-            onset = math.radians(wrist.onset_deg)
-            if onset < released - 1e-9:
-                raise ActuationError(
-                    f"AW onset angle {wrist.onset_deg:g} deg: comes before the natural release at arm angle "
-                    f"{math.degrees(released):.2f} deg, where AW's wrist torque can start"
-                )
-        termination = None if wrist.termination_deg is None else math.radians(wrist.termination_deg)
-        return wrist.torque, onset, termination  # type: ignore[return-value]
-    if isinstance(wrist, PassiveActiveWrist):
-        return wrist.torque, math.radians(wrist.activation_deg), None  # type: ignore[return-value]
-    return None, None, None
+def run_compiled(
+    model: object,
+    plan: PhasePlan,
+    wrist: object,
+    criterion: Criterion,
+    tolerances: Tolerances,
+    t_max: float,
+) -> SwingResult:
+    """A plan (with its shoulder schedule) on the compiled kernel, as a SwingResult (``simulate(backend="compiled")``).
+
+    The histories are the engine's states on the reference path's output grid
+    (every :data:`SAMPLE_DT` from each stretch's start, and its end);
+    :meth:`~golfswing.simulation.result.SwingResult.sample` at another step
+    interpolates between them (a quintic spline).  The reference path also
+    lists its restarts at torque breakpoints as ``breakpoint`` events; the
+    kernel steps onto them without a restart, so it has none.
+
+    Raises
+    ------
+    ParameterError
+        For a model, plan or tolerance the kernel does not run (use the reference path).
+    """
+    where = "backend 'compiled'"
+    if tolerances.method != "DOP853" or tolerances.max_step != math.inf:
+        raise ParameterError(f"{where}: the compiled engine integrates with DOP853 without a step limit")
+    shoulder = plan.schedule("shoulder").torque  # type: ignore[union-attr]
+    try:
+        kernel = FlexibleKernel(model, shoulder, criterion, tolerances.rtol, tolerances.atol, t_max)  # type: ignore[arg-type]
+    except (KernelUnsupported, ParameterError) as exc:  # a model or shoulder torque it does not take
+        raise ParameterError(f"{where}: {exc} (the reference backend runs it)") from None
+    try:
+        machine = kernel.machine(plan, sample_dt=SAMPLE_DT)
+        y0, t, y = machine.execute()
+    except KernelUnsupported as exc:
+        raise ParameterError(f"{where}: {exc} (the reference backend runs it)") from None
+    phases, events = machine.segments, machine.events
+    return SwingResult.build(model, wrist, kernel.shoulder, criterion, phases, events, y0, t, y)  # type: ignore[arg-type]
 
 
 def simulate_kernel(
     model: FlexibleSwingModel,
-    wrist: WristAction = NaturalRelease(),
+    wrist: object = NaturalRelease(),
     shoulder: TorqueProfile | None = None,
     criterion: str | Criterion | None = None,
     rtol: float = 1e-10,

@@ -32,6 +32,8 @@ class Event:
     direction: int = 0
 
 
+#: Who integrates a swing's plan: scipy's solve_ivp (reference), or the compiled engine (compiled; flexible models).
+BACKENDS = ("reference", "compiled")
 #: The scipy integrators a swing may be solved with.
 METHODS = ("DOP853", "RK45", "RK23", "Radau", "BDF", "LSODA")
 
