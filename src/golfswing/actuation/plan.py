@@ -809,6 +809,9 @@ def compile_plan(wrist: object, shoulder: TorqueProfile | None = None) -> PhaseP
     ParameterError
         For a wrist that is neither.
     """
+    key = _cache_key(wrist, shoulder)
+    if key is not None and key in _COMPILED:
+        return _COMPILED[key]
     if isinstance(wrist, PhasePlan):
         plan = wrist
     else:
@@ -816,4 +819,26 @@ def compile_plan(wrist: object, shoulder: TorqueProfile | None = None) -> PhaseP
         if build is None:
             raise ParameterError(f"phase plan: {wrist!r} is not a wrist action")
         plan = build()
-    return plan if shoulder is None else plan.with_shoulder(shoulder)
+    plan = plan if shoulder is None else plan.with_shoulder(shoulder)
+    if key is not None:
+        if len(_COMPILED) >= 1024:
+            _COMPILED.clear()
+        _COMPILED[key] = plan
+    return plan
+
+
+# Plans of the four wrist actions with a constant, ramp or trapezoid shoulder torque, by their reprs (which
+# say every value as given: 170 and 170.0 stay apart, as their JSON blocks do).  Building and checking a
+# plan costs as much as a compiled swing; a study or a sweep asks for the same few plans many times.
+_COMPILED: dict[tuple[type, str, type, str], PhasePlan] = {}
+
+
+def _cache_key(wrist: object, shoulder: object) -> tuple[type, str, type, str] | None:
+    from golfswing.actuation.profiles import Constant, Ramp, Trapezoid
+    from golfswing.actuation.wrist import ActiveWrist, NaturalRelease, PassiveActiveWrist, PassiveWrist
+
+    if type(wrist) not in (NaturalRelease, PassiveWrist, ActiveWrist, PassiveActiveWrist):
+        return None
+    if shoulder is not None and type(shoulder) not in (Constant, Ramp, Trapezoid):
+        return None
+    return type(wrist), repr(wrist), type(shoulder), repr(shoulder)

@@ -159,26 +159,36 @@ class KernelSwing:
         }
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(eq=False)
 class GridDense:
-    """A stretch's states on the output grid (from the engine's dense output), interpolated between its points.
+    """A stretch's states on the output grid, from the engine's dense output; interpolated between its points.
 
-    Evaluated at the grid's own times it gives the engine's states (to the
-    1e-14 s the engine locates a grid time to); between them a quintic
-    interpolating spline (built on first use).
+    The kernel's run of the stretch is repeated on first use with the grid's
+    times as recorded events (the same steps to the same end: recording does
+    not change the stepping), so a swing whose histories nobody reads costs
+    nothing more.  At the grid's times it gives the engine's states (each
+    time located to 1e-14 s); between them a quintic interpolating spline.
     """
 
-    times: NDArray[np.float64]
-    states: NDArray[np.float64]  # (len(times), state size)
+    kernel: FlexibleKernel
+    t0: float
+    y0: NDArray[np.float64]
+    t1: float
+    run: tuple[Any, ...]  # (held mask, wrist schedule, watched events) of the stretch
+    spline: Any = None
 
     def __call__(self, t: float | NDArray[np.float64]) -> NDArray[np.float64]:
-        spline = self.__dict__.get("_spline")
-        if spline is None:
+        if self.spline is None:
             from scipy.interpolate import make_interp_spline
 
-            spline = make_interp_spline(self.times, self.states, k=min(5, len(self.times) - 1))
-            object.__setattr__(self, "_spline", spline)
-        return np.asarray(spline(t)).T
+            held, schedule, watches = self.run
+            _, t1, y1, _, samples = self.kernel.phase(self.t0, self.y0, held, schedule, watches, sample_dt=SAMPLE_DT)
+            if t1 != self.t1 or samples is None:  # never: the same run to the same end
+                raise SwingError(f"the kernel's stretch from t = {self.t0:.4f} s did not repeat itself")
+            times = np.concatenate([[self.t0], samples[0], [t1]])
+            states = np.vstack([self.y0, samples[1], y1])
+            self.spline = make_interp_spline(times, states, k=min(5, len(times) - 1))
+        return np.asarray(self.spline(t)).T
 
 
 @dataclass(frozen=True, eq=False)
@@ -273,10 +283,13 @@ class FlexibleKernel:
         ]:
             table.add(kind, direction, Role.STOP, level, Start.CROSS)
             names.append(name)
-        grid = None
-        if sample_dt is not None:
-            grid = table.add(EV_TIME, +1, Role.RECORD, np.arange(t0, self.t_end, sample_dt)[1:].tolist())
         events, levels = table.arrays()
+        grid = None
+        if sample_dt is not None:  # the output grid t0 + k sample_dt as one ladder of recorded times
+            times = np.arange(t0, self.t_end, sample_dt)[1:]
+            grid = slice(len(levels), len(levels) + len(times))
+            row = [EV_TIME, +1, int(Role.RECORD), int(Start.CROSS), grid.start, grid.stop]
+            events, levels = np.vstack([events, np.array([row], dtype=np.int64)]), np.concatenate([levels, times])
         cross_t, cross_h = np.empty(len(levels)), np.empty(len(levels))
         cross_y = np.empty((len(levels), len(y0)))
         breaks = self.breakpoints if wrist is None or len(wrist[0]) < 2 else np.append(self.breakpoints, wrist[0])
@@ -301,14 +314,14 @@ class FlexibleKernel:
         return None, float(t_end), np.full(len(y0), np.nan), float(last_h), samples
 
     # -- the swing ---------------------------------------------------------------------------
-    def machine(self, wrist: object = NaturalRelease(), sample_dt: float | None = None) -> KernelMachine:
+    def machine(self, wrist: object = NaturalRelease(), history: bool = False) -> KernelMachine:
         """The phase machine that runs ``wrist`` (a wrist action or a plan) on this kernel."""
         plan = compile_plan(wrist)
         if plan.schedule("shoulder") is None:
-            plan = plan.with_shoulder(self.shoulder)
-        elif plan.schedule("shoulder").torque != self.shoulder:  # type: ignore[union-attr]
+            plan = compile_plan(wrist, self.shoulder)
+        if plan.schedule("shoulder").torque != self.shoulder:  # type: ignore[union-attr]
             raise KernelUnsupported("the plan's shoulder torque is not the one this kernel is bound to")
-        return KernelMachine(self.model, plan, self.criterion, self.t_max, kernel=self, sample_dt=sample_dt)
+        return KernelMachine(self.model, plan, self.criterion, self.t_max, kernel=self, history=history)
 
     def swing(self, wrist: object = NaturalRelease()) -> KernelSwing:
         """One swing with ``wrist`` (a wrist action or a phase plan) to impact.
@@ -336,13 +349,13 @@ class KernelMachine(PhaseMachine):
     Each stretch is one run of the engine that stops at the first of its
     watched events (angle, time and holding-torque triggers, the stopper,
     the impact criterion); the machine restarts it with the new held mask
-    and wrist torque.  With ``sample_dt`` it also keeps every stretch's
-    states on the reference path's output grid, as
-    :class:`~golfswing.simulation.result.Phase` stretches for a SwingResult.
+    and wrist torque.  With ``history`` it also keeps every stretch as a
+    :class:`~golfswing.simulation.result.Phase` for a SwingResult, its states
+    on the reference path's output grid computed when first asked for (:class:`GridDense`).
     """
 
     kernel: FlexibleKernel | None = None
-    sample_dt: float | None = None
+    history: bool = False
     kernel_events: list[KernelEvent] = field(default_factory=list)
     segments: list[Phase] = field(default_factory=list)
     runs: int = 0
@@ -437,10 +450,9 @@ class KernelMachine(PhaseMachine):
         if self.runs > MAX_PHASES:
             raise SwingError(f"the swing needs more than {MAX_PHASES} phases by t = {t:.4f} s: giving up")
         t0, y0 = t, y
-        name, t, y, _, samples = kernel.phase(t, y, mask, schedule, watches, sample_dt=self.sample_dt)
-        if samples is not None and name is not None:  # (a run that timed out fails the swing)
-            times = np.concatenate([[t0], samples[0], [t]])
-            dense = GridDense(times, np.vstack([y0, samples[1], y]))
+        name, t, y, _, _ = kernel.phase(t, y, mask, schedule, watches)
+        if self.history and name is not None:  # (a run that timed out fails the swing)
+            dense = GridDense(kernel, t0, y0, t, (mask, schedule, watches))
             segment = Segment(t0, t, y0, y, dense, name, 0)
             self.segments.append(Phase(segment, WRIST in held, wrist_torque, tuple(sorted(held))))
         if name == "arm_stalled":
@@ -485,7 +497,7 @@ def run_compiled(
     except (KernelUnsupported, ParameterError) as exc:  # a model or shoulder torque it does not take
         raise ParameterError(f"{where}: {exc} (the reference backend runs it)") from None
     try:
-        machine = kernel.machine(plan, sample_dt=SAMPLE_DT)
+        machine = kernel.machine(plan, history=True)
         y0, t, y = machine.execute()
     except KernelUnsupported as exc:
         raise ParameterError(f"{where}: {exc} (the reference backend runs it)") from None

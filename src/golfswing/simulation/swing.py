@@ -247,7 +247,7 @@ def simulate_swing(
         raise ParameterError("simulate_swing: shoulder: the plan has its own shoulder schedule; give one, not both")
     if plan.schedule("shoulder") is None:
         default = model.params.setup.shoulder_torque  # type: ignore[attr-defined]
-        plan = plan.with_shoulder(as_torque_profile(default if shoulder is None else shoulder))
+        plan = compile_plan(wrist, as_torque_profile(default if shoulder is None else shoulder))
     if criterion is None:
         criterion = getattr(model.params.setup, "impact_criterion", "maximum")
     if backend == "compiled":
