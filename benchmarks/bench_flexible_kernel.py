@@ -16,7 +16,11 @@ both at rtol = atol = 1e-10, after a warm-up (numba's cache load or compile
 is timed separately).  It prints the milliseconds per swing (best of
 ``--repeat`` rounds, one core), the ratio, and the relative head-speed
 difference; the kernel's bar is <= 1 ms per 2-mode swing and 1e-6, a single
-compiled ``simulate`` <= 10 ms.
+compiled ``simulate`` <= 10 ms.  ``steps`` are the reference path's DOP853
+steps (its right-hand-side calls / 12; the engine takes the same steps): a
+swing's cost is about 0.2 ms plus 4 us per step, so NW, whose free wrist
+reaches the maximum of v_h only at t = 0.39 s (arm angle 287 deg), costs
+about twice PW's.
 
     .venv/bin/python benchmarks/bench_flexible_kernel.py [--repeat 20]
 """
@@ -61,7 +65,7 @@ def main() -> None:
     print(f"kernel load/compile: {time.perf_counter() - start:.2f} s; load average {os.getloadavg()[0]:.2f}")
     print(
         f"{'preset':<11} {'wrist':<4} {'reference ms':>12} {'kernel ms':>10} {'ratio':>7} {'v_h rel. diff':>14} "
-        f"{'simulate compiled ms':>21} {'v_h rel. diff':>14}"
+        f"{'simulate compiled ms':>21} {'v_h rel. diff':>14} {'steps':>6}"
     )
     ratios = []
     for preset, wrist in SWINGS:
@@ -73,9 +77,10 @@ def main() -> None:
         diff = kernel.head_speed / reference.head_speed - 1.0  # type: ignore[attr-defined]
         compiled_diff = compiled.head_speed / reference.head_speed - 1.0  # type: ignore[attr-defined]
         ratios.append(reference_s / kernel_s)
+        steps = sum(phase.segment.n_rhs for phase in reference.phases) // 12  # type: ignore[attr-defined]
         print(
             f"{preset:<11} {wrist.name:<4} {1e3 * reference_s:12.2f} {1e3 * kernel_s:10.3f} "
-            f"{reference_s / kernel_s:6.0f}x {diff:14.1e} {1e3 * compiled_s:21.3f} {compiled_diff:14.1e}"
+            f"{reference_s / kernel_s:6.0f}x {diff:14.1e} {1e3 * compiled_s:21.3f} {compiled_diff:14.1e} {steps:6d}"
         )
     print(f"kernel speed-up over the reference path: {min(ratios):.0f}x .. {max(ratios):.0f}x")
 
