@@ -34,6 +34,7 @@ output grid (every 0.5 ms from each stretch's start, and its end).
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -160,14 +161,11 @@ class KernelSwing:
 
 
 @dataclass(eq=False)
-class GridDense:
-    """A stretch's states on the output grid, from the engine's dense output; interpolated between its points.
+class StretchRun:
+    """One stretch of the kernel run again, on first use, with the output grid's times as recorded events.
 
-    The kernel's run of the stretch is repeated on first use with the grid's
-    times as recorded events (the same steps to the same end: recording does
-    not change the stepping), so a swing whose histories nobody reads costs
-    nothing more.  At the grid's times it gives the engine's states (each
-    time located to 1e-14 s); between them a quintic interpolating spline.
+    The rerun takes the same steps to the same end (recording does not change
+    the stepping), so a swing whose histories nobody reads costs nothing more.
     """
 
     kernel: FlexibleKernel
@@ -175,18 +173,39 @@ class GridDense:
     y0: NDArray[np.float64]
     t1: float
     run: tuple[Any, ...]  # (held mask, wrist schedule, watched events) of the stretch
+    grid: NDArray[np.float64]  # the recorded times, ascending, inside (t0, t1)
+    samples: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
+
+    def states(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """(times, states) of the grid, from the engine's dense output (each time located to 1e-14 s)."""
+        if self.samples is None:
+            held, schedule, watches = self.run
+            _, t1, _, _, samples = self.kernel.phase(self.t0, self.y0, held, schedule, watches, record=self.grid)
+            if t1 != self.t1 or samples is None:  # never: the same run to the same end
+                raise SwingError(f"the kernel's stretch from t = {self.t0:.4f} s did not repeat itself")
+            self.samples = samples
+        return self.samples
+
+
+@dataclass(eq=False)
+class GridDense:
+    """A segment's states (t0..t1 within one stretch) on the output grid; a quintic spline between its points."""
+
+    stretch: StretchRun
+    t0: float
+    y0: NDArray[np.float64]
+    t1: float
+    y1: NDArray[np.float64]
     spline: Any = None
 
     def __call__(self, t: float | NDArray[np.float64]) -> NDArray[np.float64]:
         if self.spline is None:
             from scipy.interpolate import make_interp_spline
 
-            held, schedule, watches = self.run
-            _, t1, y1, _, samples = self.kernel.phase(self.t0, self.y0, held, schedule, watches, sample_dt=SAMPLE_DT)
-            if t1 != self.t1 or samples is None:  # never: the same run to the same end
-                raise SwingError(f"the kernel's stretch from t = {self.t0:.4f} s did not repeat itself")
-            times = np.concatenate([[self.t0], samples[0], [t1]])
-            states = np.vstack([self.y0, samples[1], y1])
+            times, states = self.stretch.states()
+            inside = (times > self.t0) & (times < self.t1)
+            times = np.concatenate([[self.t0], times[inside], [self.t1]])
+            states = np.vstack([self.y0, states[inside], self.y1])
             self.spline = make_interp_spline(times, states, k=min(5, len(times) - 1))
         return np.asarray(self.spline(t)).T
 
@@ -264,15 +283,14 @@ class FlexibleKernel:
         wrist: tuple[NDArray, NDArray] | None,
         switches: list[tuple[str, int, int, float]],
         h0: float = 0.0,
-        sample_dt: float | None = None,
+        record: NDArray[np.float64] | None = None,
     ) -> tuple[str | None, float, NDArray[np.float64], float, tuple[NDArray, NDArray] | None]:
         """Integrate from (t0, y0) until the first of ``switches`` (name, kind, direction, level) or the end.
 
-        Every phase also stops where the arm stalls or passes a full turn.  With
-        ``sample_dt`` (s) the states at t0 + k sample_dt on the way are kept
-        (the reference path's output grid of the stretch).  Returns (name of
-        the switch or None at the time limit, time, state, last step size,
-        (grid times, states) or None).
+        Every phase also stops where the arm stalls or passes a full turn.  The
+        states at the times ``record`` (ascending, s) on the way are kept.
+        Returns (name of the switch or None at the time limit, time, state,
+        last step size, (recorded times, states) or None).
         """
         table = EventTable()
         names = []
@@ -285,8 +303,8 @@ class FlexibleKernel:
             names.append(name)
         events, levels = table.arrays()
         grid = None
-        if sample_dt is not None:  # the output grid t0 + k sample_dt as one ladder of recorded times
-            times = np.arange(t0, self.t_end, sample_dt)[1:]
+        if record is not None:  # one ladder of recorded times
+            times = np.asarray(record, dtype=float)
             grid = slice(len(levels), len(levels) + len(times))
             row = [EV_TIME, +1, int(Role.RECORD), int(Start.CROSS), grid.start, grid.stop]
             events, levels = np.vstack([events, np.array([row], dtype=np.int64)]), np.concatenate([levels, times])
@@ -450,16 +468,41 @@ class KernelMachine(PhaseMachine):
         if self.runs > MAX_PHASES:
             raise SwingError(f"the swing needs more than {MAX_PHASES} phases by t = {t:.4f} s: giving up")
         t0, y0 = t, y
-        name, t, y, _, _ = kernel.phase(t, y, mask, schedule, watches)
+        # the reference path restarts at every torque breakpoint: the history keeps its segments and events
+        later = [b for b in self.breakpoints if b > t0 + 1e-12]
+        restarts = np.array(later) if self.history and later else None
+        name, t, y, _, crossed = kernel.phase(t, y, mask, schedule, watches, record=restarts)
         if self.history and name is not None:  # (a run that timed out fails the swing)
-            dense = GridDense(kernel, t0, y0, t, (mask, schedule, watches))
-            segment = Segment(t0, t, y0, y, dense, name, 0)
-            self.segments.append(Phase(segment, WRIST in held, wrist_torque, tuple(sorted(held))))
+            self.keep_history(t0, y0, t, y, name, crossed, held, wrist_torque, (mask, schedule, watches))
         if name == "arm_stalled":
             raise TorqueTooWeak(
                 f"the arm stops at t = {t:.4f} s, arm angle {math.degrees(y[ARM]):.2f} deg, before impact"
             )
         return name, t, y
+
+    def keep_history(
+        self,
+        t0: float,
+        y0: NDArray[np.float64],
+        t1: float,
+        y1: NDArray[np.float64],
+        name: str,
+        restarts: tuple[NDArray, NDArray] | None,
+        held: Held,
+        wrist_torque: TorqueLaw,
+        run: tuple[Any, ...],
+    ) -> None:
+        """The stretch as the reference path's segments (split at its torque breakpoints, each with its grid)."""
+        times, states = restarts if restarts is not None else (np.empty(0), np.empty((0, len(y0))))
+        bounds = [(t0, y0), *((float(tb), yb) for tb, yb in zip(times, states)), (t1, y1)]
+        grid = np.concatenate([np.arange(ta, tb, SAMPLE_DT)[1:] for (ta, _), (tb, _) in itertools.pairwise(bounds)])
+        stretch = StretchRun(self.fast, t0, y0, t1, run, grid)
+        for k, ((ta, ya), (tb, yb)) in enumerate(itertools.pairwise(bounds)):
+            last = k == len(bounds) - 2
+            segment = Segment(ta, tb, ya, yb, GridDense(stretch, ta, ya, tb, yb), name if last else None, 0)
+            self.segments.append(Phase(segment, WRIST in held, wrist_torque, tuple(sorted(held))))
+            if not last:
+                self.record("breakpoint", tb, yb)
 
 
 #: The output grid of a compiled SwingResult's histories (s): :meth:`SwingResult.sample`'s default step.
@@ -477,11 +520,11 @@ def run_compiled(
     """A plan (with its shoulder schedule) on the compiled kernel, as a SwingResult (``simulate(backend="compiled")``).
 
     The histories are the engine's states on the reference path's output grid
-    (every :data:`SAMPLE_DT` from each stretch's start, and its end);
-    :meth:`~golfswing.simulation.result.SwingResult.sample` at another step
-    interpolates between them (a quintic spline).  The reference path also
-    lists its restarts at torque breakpoints as ``breakpoint`` events; the
-    kernel steps onto them without a restart, so it has none.
+    (every :data:`SAMPLE_DT` from the start of each of its segments, and the
+    segment's end; the segments end at the switches and, as the reference
+    path restarts there, at the torques' breakpoints, recorded as
+    ``breakpoint`` events); :meth:`~golfswing.simulation.result.SwingResult.sample`
+    at another step interpolates between them (a quintic spline).
 
     Raises
     ------
