@@ -26,10 +26,10 @@ than the wrist, arms that start by falling back, and more than three shaft
 modes are for the reference path (:class:`KernelUnsupported`;
 :func:`kernel_supports` says which wrist actions the studies may send).
 
-:func:`simulate_compiled` is ``golfswing.simulate(..., backend="compiled")``:
+:func:`run_compiled` is ``golfswing.simulate(..., backend="compiled")``:
 the same :class:`~golfswing.simulation.result.SwingResult` as the reference
 path, its histories from the engine's dense output on the reference path's
-output grid (every 0.5 ms from each stretch's start, and its end).
+output grid (every 0.5 ms from each segment's start, and its end).
 """
 
 from __future__ import annotations
