@@ -222,6 +222,7 @@ def test_compiled_simulate_runs_a_plan_with_a_time_switch():
     assert ours.head_speed != pytest.approx(simulate(params).head_speed, rel=1e-4)  # the torque acted
 
 
+@pytest.mark.cli("simulate --backend")
 def test_compiled_backend_refuses_what_it_cannot_run(invoke):
     from golfswing.errors import ParameterError
 

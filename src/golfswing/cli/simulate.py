@@ -85,14 +85,6 @@ def swing_options(function: Callable[..., Any]) -> Callable[..., Any]:
             show_default=True,
             help="Integrator relative tolerance.",
         ),
-        click.option(
-            "--backend",
-            type=click.Choice(list(BACKENDS)),
-            default="reference",
-            show_default=True,
-            help="Who integrates the swing: scipy's solve_ivp (reference) or the compiled engine (compiled; "
-            "flexible models of 1..3 shaft modes, the same result ~100x faster).",
-        ),
     )(function)
 
 
@@ -181,6 +173,14 @@ def write_shot_outputs(result: SwingResult, options: dict[str, Any]) -> None:
     metavar="FILE",
     help="Run the phase plan in FILE (TOML, or JSON by its .json suffix; as --print-plan writes it) "
     "instead of --wrist.",
+)
+@click.option(
+    "--backend",
+    type=click.Choice(list(BACKENDS)),
+    default="reference",
+    show_default=True,
+    help="Who integrates the swing: scipy's solve_ivp (reference) or the compiled engine (compiled; "
+    "flexible models of 1..3 shaft modes, the same result ~100x faster).",
 )
 @click.option(
     "--print-plan",
