@@ -26,8 +26,9 @@ from golfswing.robot.sensors import SensorBank, SensorTruth
 class SimulatedRobot:
     """The robot plant seen through its sensors, one control period per ``write``.
 
-    With the suite's ``force_averaging`` the force readings are the mean over
-    the plant steps of the period just ended.  The plant is also logged every
+    With the suite's ``force_averaging`` the force readings and the driver's
+    torque read-back are the means over the plant steps of the period just
+    ended (else their values at the sample).  The plant is also logged every
     ``log_step_s`` (rounded to a whole number of plant steps dividing the
     period) for time histories finer than the period.
     """
@@ -47,7 +48,7 @@ class SimulatedRobot:
         if self._steps < 1 or abs(self._steps * step - period_s) > 1e-9:
             raise ParameterError(f"control period {period_s!r} s: must be a whole number of plant steps of {step!r} s")
         self._log_every = max(1, min(round(log_step_s / step), self._steps))
-        self._force_sum = np.zeros(3)
+        self._force_sum = np.zeros(4)  # TX, TY (plane axes), F_n, motor torque
         self._force_count = 0
         self.log: list[PlantSample] = [plant.sample()]
 
@@ -56,14 +57,16 @@ class SimulatedRobot:
         return self.plant.sensor_truth(six.mass_kg, one.lever_arm_m, sample)
 
     def read(self) -> Measurement:
-        truth = self._truth()
+        sample = self.plant.sample()
+        truth = self._truth(sample)
+        torque = sample.motor_torque_Nm
         if self.sensors.suite.force_averaging and self._force_count:
-            fx, fy, fn = self._force_sum / self._force_count
+            fx, fy, fn, torque = self._force_sum / self._force_count
             truth = dataclasses.replace(truth, sensor_force_xy_N=(float(fx), float(fy)), stopper_force_N=float(fn))
         self._force_sum[:] = 0.0
         self._force_count = 0
         limit = min(self.plant.command.torque_limit_Nm, self.plant.hardware.driver.torque_limit_Nm)
-        return self.sensors.measure(truth, motor_torque_limit_Nm=limit)
+        return self.sensors.measure(truth, motor_torque_limit_Nm=limit, motor_torque_Nm=float(torque))
 
     def write(self, command: Command) -> None:
         plant = self.plant
@@ -78,7 +81,7 @@ class SimulatedRobot:
             sample = plant.sample()  # one per step serves both the force average and the log
             if averaging:
                 truth = self._truth(sample)
-                self._force_sum += (*truth.sensor_force_xy_N, truth.stopper_force_N)
+                self._force_sum += (*truth.sensor_force_xy_N, truth.stopper_force_N, sample.motor_torque_Nm)
                 self._force_count += 1
             if logged:
                 self.log.append(sample)

@@ -35,6 +35,7 @@ no longer sees the wrist's viscous torque c beta' that the golfer's arm feels
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass, field
 
 from golfswing.actuation.profiles import TorqueProfile, Trapezoid
@@ -92,6 +93,17 @@ class ImpedanceConfig:
     stopper_contact_force_N: float = 5.0
     stopper_tolerance_rad: float = math.radians(1.0)
     compute_budget: float = 0.5
+    # the arm-balance cross-check (docs/robot.md, "Faults"): J1r of the robot's arm (None: check off), the
+    # window of the angle's second difference, and the torque imbalance allowed beyond the resolver's noise
+    robot_arm_inertia_kg_m2: float | None = None
+    balance_window_s: float = 0.01
+    balance_allowance_Nm: float = 0.25
+    balance_allowance_rate_Nm_s: float = 100.0
+    # the frozen-reading check: a force sensor whose noise spans at least one converter step (``*_noisy``) cannot
+    # repeat its reading to the bit ``frozen_repeats`` times running unless its converter froze
+    six_axis_noisy: bool = False
+    one_axis_noisy: bool = False
+    frozen_repeats: int = 5
 
     def __post_init__(self) -> None:
         check_fields(self, "controller")  # types first: the checks below compare numbers
@@ -166,6 +178,10 @@ class ImpedanceConfig:
             "resolver_std_rad": resolver_std,
             "encoder_resolution_rad": sensors.encoder.resolution_rad,
             "kalman": kalman,
+            "six_axis_noisy": not sensors.six_axis.ideal
+            and sensors.six_axis.noise_std_N >= sensors.six_axis.resolution_N,
+            "one_axis_noisy": not sensors.one_axis.ideal
+            and sensors.one_axis.noise_std_N >= sensors.one_axis.resolution_N,
         }
         values.update(overrides)
         return cls(golfer_arm_inertia_kg_m2, period_s, **values)
@@ -186,6 +202,7 @@ class ControllerStep:
     shoulder_torque_Nm: float  # tau_1h
     reference_rad_s: float  # the velocity reference sent for the coming period
     limited: bool  # the reference was clipped at the velocity limit
+    balance_residual_Nm: float = math.nan  # the arm balance's mean imbalance over its window (NaN: not checked)
 
 
 class ImpedanceController:
@@ -214,10 +231,30 @@ class ImpedanceController:
         self._beta_before = math.nan
         self._forces_prev: tuple[float, float, float] | None = None
         self._counts_prev: tuple[int, ...] | None = None
+        self._repeats = (0, 0)  # successive samples the 6-axis and the 1-axis readings repeated to the bit
         self._rate_prev = 0.0
         self._reference = 0.0
+        self._predicted_angle = 0.0  # the arm balance's double integral (rad, rad/s), from zero
+        self._predicted_rate = 0.0
+        self._angle_errors: deque[float] = deque(maxlen=2 * self.balance_window_periods + 1)
         self.stop_reason: str | None = None
         self.last: ControllerStep | None = None
+
+    @property
+    def balance_window_periods(self) -> int:
+        """k of the arm-balance check: its window in whole periods, at least 2."""
+        return max(2, round(self.config.balance_window_s / self.config.period_s))
+
+    @property
+    def balance_gate_Nm(self) -> float:
+        """The arm-balance check's limit (N m): 6 sigma of the resolver's noise in the second difference
+        (sqrt(6) sigma over (k dt)^2, times the inertia) plus the allowance for the period-mean model
+        (``balance_allowance_Nm`` plus ``balance_allowance_rate_Nm_s`` times the period)."""
+        cfg = self.config
+        inertia = (cfg.robot_arm_inertia_kg_m2 or 0.0) + cfg.sensor_mass_kg * cfg.arm_length_m**2
+        window = self.balance_window_periods * cfg.period_s
+        noise = 6.0 * math.sqrt(6.0) * cfg.resolver_std_rad * inertia / window**2
+        return noise + cfg.balance_allowance_Nm + cfg.balance_allowance_rate_Nm_s * cfg.period_s
 
     @property
     def stopped(self) -> bool:
@@ -234,7 +271,8 @@ class ImpedanceController:
             return self._stop(fault)
         self._alpha_before, self._beta_before = self._alpha, self._beta_prev
         self._alpha_prev_wrapped, self._alpha = m.arm_angle_rad, alpha
-        self._forces_prev = (m.force_tx_N, m.force_ty_N, m.stopper_force_N)
+        forces_before, self._forces_prev = self._forces_prev, (m.force_tx_N, m.force_ty_N, m.stopper_force_N)
+        self._repeats = self._repeated(m, forces_before)
         self._counts_prev = m.sample_counts
         cfg = self.config
         dt = cfg.period_s
@@ -258,6 +296,9 @@ class ImpedanceController:
         reference = self._reference + dt / cfg.golfer_arm_inertia_kg_m2 * (
             tau + reaction_force * cfg.arm_length_m + gravity + reaction_torque
         )
+        residual = self._balance_residual(m, alpha, sb, cb, reaction_torque)
+        if abs(residual) > self.balance_gate_Nm:
+            return self._stop(self._imbalance_reason(m, forces_before, residual))
         limited = abs(reference) > cfg.velocity_limit_rad_s
         reference = max(-cfg.velocity_limit_rad_s, min(cfg.velocity_limit_rad_s, reference))
         self._reference = reference
@@ -275,6 +316,7 @@ class ImpedanceController:
             tau,
             reference,
             limited,
+            residual,
         )
         if m.impact:
             self.stop_reason = "impact: swing complete"
@@ -385,6 +427,16 @@ class ImpedanceController:
                         f"sensor fault: {label} spike: changed by {value - before:+.1f} N in one period "
                         f"(a healthy swing stays within {gate:.0f} N)"
                     )
+        six, one = self._repeated(m, self._forces_prev)
+        for noisy, repeats, name, reading in (
+            (cfg.six_axis_noisy, six, "6-axis force sensor", f"TX {m.force_tx_N:.2f} N, TY {m.force_ty_N:.2f} N"),
+            (cfg.one_axis_noisy, one, "1-axis force sensor", f"F_n {m.stopper_force_N:.2f} N"),
+        ):
+            if noisy and repeats >= cfg.frozen_repeats:
+                return (
+                    f"sensor fault: {name} stuck: the same reading ({reading}) {repeats + 1} samples running, "
+                    "although its noise spans several converter steps"
+                )
         off = m.wrist_angle_rad - cfg.stopper_angle_rad
         if m.stopper_force_N > cfg.stopper_contact_force_N and abs(off) > cfg.stopper_tolerance_rad:
             return (
@@ -393,6 +445,58 @@ class ImpedanceController:
                 "(a stuck or spiking load cell, or an encoder count glitch)"
             )
         return None
+
+    def _balance_residual(self, m: Measurement, alpha: float, sb: float, cb: float, reaction_torque: float) -> float:
+        """How far the resolver's arm angle strays from the arm's own balance over the last two windows (N m).
+
+        The balance (J1r + m_s L1^2) alpha'' = tau + L1 f_s + N_r, with the period means of the driver's torque
+        read-back and of the forces, integrated twice gives the angle the readings predict; the unknown start
+        (angle and rate) drops out of the second difference over ``balance_window_periods`` k,
+        e[n] - 2 e[n-k] + e[n-2k] of the error e = alpha - predicted, which divided by (k dt)^2 and scaled by
+        the inertia is the mean torque imbalance: zero for consistent readings, whatever the golfer.
+        """
+        cfg = self.config
+        if cfg.robot_arm_inertia_kg_m2 is None or m.motor_torque_Nm is None:
+            return math.nan
+        dt, lever = cfg.period_s, cfg.arm_length_m
+        inertia = cfg.robot_arm_inertia_kg_m2 + cfg.sensor_mass_kg * lever**2
+        if self._n > 0:
+            torque = m.motor_torque_Nm + lever * (m.force_tx_N * sb - m.force_ty_N * cb) + reaction_torque
+            acceleration = torque / inertia  # the mean over the period that just ended
+            self._predicted_angle += dt * self._predicted_rate + 0.5 * dt * dt * acceleration
+            self._predicted_rate += dt * acceleration
+        self._angle_errors.append(alpha - self._predicted_angle)
+        k = self.balance_window_periods
+        if len(self._angle_errors) <= 2 * k:
+            return math.nan
+        e = self._angle_errors
+        return inertia * (e[-1] - 2.0 * e[-1 - k] + e[0]) / (k * dt) ** 2
+
+    def _repeated(self, m: Measurement, before: tuple[float, float, float] | None) -> tuple[int, int]:
+        """The 6-axis and 1-axis repeat counts if ``m`` follows the forces ``before``."""
+        if before is None:
+            return 0, 0
+        six, one = self._repeats
+        six = six + 1 if (m.force_tx_N, m.force_ty_N) == before[:2] else 0
+        one = one + 1 if m.stopper_force_N == before[2] else 0
+        return six, one
+
+    def _imbalance_reason(
+        self, m: Measurement, forces_before: tuple[float, float, float] | None, residual: float
+    ) -> str:
+        """Why the arm balance failed, naming the force sensor whose reading froze if one did."""
+        cfg = self.config
+        suspect = "the resolver, the driver's torque read-back or a force sensor is wrong"
+        if forces_before is not None:
+            if (m.force_tx_N, m.force_ty_N) == forces_before[:2]:
+                suspect = "the 6-axis force sensor's reading has not changed: 6-axis force sensor stuck"
+            elif m.stopper_force_N == forces_before[2] and m.stopper_force_N > cfg.stopper_contact_force_N:
+                suspect = "the 1-axis force sensor's reading has not changed: 1-axis force sensor stuck"
+        return (
+            f"sensor disagreement: the arm's balance is off by {residual:+.2f} N m over the last "
+            f"{2 * self.balance_window_periods} periods (limit {self.balance_gate_Nm:.2f} N m; cross-check of the "
+            f"resolver with the driver's torque and the force sensors): {suspect}"
+        )
 
     def _unwrap(self, wrapped: float) -> float:
         """The resolver's [0, 2 pi) reading made continuous with the last accepted one (rad).

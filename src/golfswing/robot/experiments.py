@@ -555,6 +555,8 @@ def emulate(
             torque_limit_Nm=hardware.driver.torque_limit_Nm,
             velocity_limit_rad_s=config.velocity_limit_rad_s,
             stopper_angle_rad=plant.stopper_angle,
+            # the arm-balance check needs the period means a decimating receiver delivers
+            robot_arm_inertia_kg_m2=plant.arm_inertia_kg_m2 if suite.force_averaging else None,
         )
     )
     loop = run_closed_loop(io, controller, max_time_s=max_time_s, follow_through_s=follow_through_s)

@@ -24,7 +24,8 @@ class Measurement:
     Forces are in N in the sensors' own axes (see docs/robot.md for the
     6-axis sensor's axes).  ``sample_counts`` (the receivers' frame counters)
     tells a stale sensor from a still one; ``motor_torque_limit_Nm`` is the
-    driver's read-back of the torque it can deliver now.
+    driver's read-back of the torque it can deliver now, ``motor_torque_Nm``
+    of the torque it delivered over the last period (N m).
     """
 
     time_s: float  # sample instant on the controller's clock
@@ -37,6 +38,9 @@ class Measurement:
     # each sensor's own sample counter (resolver, encoder, 6-axis, 1-axis), +1 per new sample; None: not wired
     sample_counts: tuple[int, int, int, int] | None = None
     motor_torque_limit_Nm: float | None = None  # the torque limit the driver reports in force; None: not wired
+    # the driver's torque read-back (its current times the torque constant), the mean over the period just
+    # ended, as the force receivers deliver theirs; None: not wired
+    motor_torque_Nm: float | None = None
 
     def non_finite_field(self) -> str | None:
         """The name of the first field that is NaN or infinite, if any."""

@@ -212,13 +212,16 @@ class SensorBank:
         self._rng = {name: np.random.default_rng(s) for name, s in zip(("resolver", "encoder", "six", "one"), streams)}
         self._samples = 0  # the receivers' frame counter, one per measurement
 
-    def measure(self, truth: SensorTruth, motor_torque_limit_Nm: float | None = None) -> Measurement:
-        """Every sensor's reading of ``truth``, with the driver's torque-limit read-back if given."""
+    def measure(
+        self, truth: SensorTruth, motor_torque_limit_Nm: float | None = None, motor_torque_Nm: float | None = None
+    ) -> Measurement:
+        """Every sensor's reading of ``truth``, with the driver's torque-limit and torque read-backs if given."""
         self._samples += 1
         return dataclasses.replace(
             self._read(truth),
             sample_counts=(self._samples,) * 4,
             motor_torque_limit_Nm=motor_torque_limit_Nm,
+            motor_torque_Nm=motor_torque_Nm,
         )
 
     def _read(self, truth: SensorTruth) -> Measurement:
