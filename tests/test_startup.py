@@ -70,6 +70,10 @@ def test_one_rigid_swing_from_the_shell_loads_neither_numba_nor_pandas():
     )
     assert "golfswing.simulation.swing" in loaded
     assert [m for m in heavy_in(loaded) if m.split(".")[0] in ("numba", "pandas", "sympy", "casadi")] == []
+    # scipy's DOP853 without scipy.integrate's __init__ (simulation/scipy_rk.py), and no robot modules
+    assert "golfswing.simulation._scipy_ivp.rk" in loaded
+    unneeded = ("scipy.integrate", "scipy.optimize", "scipy.special", "scipy.linalg", "golfswing.robot")
+    assert sorted(m for m in loaded if any(m == u or m.startswith(u + ".") for u in unneeded)) == []
 
 
 def test_the_probe_sees_a_heavy_import():

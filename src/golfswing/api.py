@@ -42,7 +42,6 @@ from golfswing.params.base import ParameterSet, load_params
 from golfswing.params.normalized import NormalizedParams, resolve_golfer
 from golfswing.params.presets import load_preset
 from golfswing.params.shot import RANGES, Air, Ball, ClubFace, Ground, Launch
-from golfswing.robot.experiments import emulate
 from golfswing.simulation.integrate import Tolerances
 from golfswing.simulation.normalized import PRECISE, simulate_normalized
 from golfswing.simulation.result import SwingResult
@@ -50,6 +49,7 @@ from golfswing.validation import Plausible, checked
 from golfswing.visualisation.explorer import DEFAULT_PORT
 
 if TYPE_CHECKING:
+    from golfswing.robot.experiments import emulate
     from golfswing.analysis.capture.result import CaptureResult
     from golfswing.analysis.optimal_result import OptimalSwingResult
     from golfswing.analysis.study import StudyResult, StudySpec
@@ -798,3 +798,12 @@ __all__ = [
     "study",
     "sweep",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    # the robot's modules are imported on first use, so a simulate does not load them
+    if name == "emulate":
+        from golfswing.robot.experiments import emulate
+
+        return emulate
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

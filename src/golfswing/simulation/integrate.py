@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from golfswing.errors import ParameterError
+from golfswing.simulation import scipy_rk
 from golfswing.validation import check_fields, ranged, strict_init
 
 Vector = NDArray[np.float64]
@@ -102,33 +103,42 @@ def integrate_segment(
 
     When several events fall on the same instant the first in ``events`` wins.
     """
-    from scipy.integrate import solve_ivp  # on first use, so the CLI starts without scipy
-
     y0 = np.asarray(y0, dtype=float)
     wrapped = [_as_scipy_event(event, t0, y0) for event in events]
-    solution = solve_ivp(
-        rhs,
-        (t0, t_end),
-        np.asarray(y0, dtype=float),
-        method=tolerances.method,
-        rtol=tolerances.rtol,
-        atol=tolerances.atol,
-        max_step=tolerances.max_step,
-        events=wrapped or None,
-        dense_output=True,
-    )
-    if solution.status == -1:
-        raise IntegrationFailed(solution.message)
+    if tolerances.method in scipy_rk.METHODS and scipy_rk.load() is not None:
+        # scipy's own solver and root finder, without the ~0.4 s import of all of scipy.integrate
+        run = scipy_rk.solve(
+            tolerances.method, rhs, (t0, t_end), y0, wrapped, tolerances.rtol, tolerances.atol, tolerances.max_step
+        )
+        status, message, t1, y1, dense = run.status, run.message, run.t, run.y.copy(), run.sol
+        t_events, y_events, n_rhs = run.t_events, run.y_events, run.nfev
+    else:
+        from scipy.integrate import solve_ivp  # on first use, so the CLI starts without scipy
+
+        solution = solve_ivp(
+            rhs,
+            (t0, t_end),
+            np.asarray(y0, dtype=float),
+            method=tolerances.method,
+            rtol=tolerances.rtol,
+            atol=tolerances.atol,
+            max_step=tolerances.max_step,
+            events=wrapped or None,
+            dense_output=True,
+        )
+        status, message, dense, n_rhs = solution.status, solution.message, solution.sol, int(solution.nfev)
+        t1, y1 = float(solution.t[-1]), solution.y[:, -1].copy()
+        t_events, y_events = solution.t_events or [], solution.y_events or []
+    if status == -1:
+        raise IntegrationFailed(message)
     fired: str | None = None
-    t1 = float(solution.t[-1])
-    y1 = solution.y[:, -1].copy()
-    if solution.status == 1:
-        for event, times, states in zip(events, solution.t_events, solution.y_events):
+    if status == 1:
+        for event, times, states in zip(events, t_events, y_events):
             if len(times) and times[-1] == t1:
                 fired = event.name
-                y1 = states[-1].copy()
+                y1 = np.array(states[-1], dtype=float)
                 break
-    return Segment(t0, t1, np.asarray(y0, dtype=float), y1, solution.sol, fired, int(solution.nfev))
+    return Segment(t0, t1, np.asarray(y0, dtype=float), y1, dense, fired, n_rhs)
 
 
 def _as_scipy_event(event: Event, t0: float, y0: Vector) -> Callable[[float, Vector], float]:
