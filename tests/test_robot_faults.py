@@ -88,10 +88,13 @@ def _expectation(fault: Fault) -> dict:
     return {"check": e.check, "when": e.when, "why": e.why}
 
 
-def test_a_stuck_resolver_at_10_ms_is_not_caught_as_the_docs_say(h3_swing):
-    # at 10 ms the arm could stop dead within one period (1000 rad/s^2 x 10 ms = 10 rad/s > its peak rate)
+def test_a_stuck_resolver_at_10_ms_is_caught_by_the_arm_balance_within_a_period(h3_swing):
+    # the jump check cannot (1000 rad/s^2 x 10 ms = 10 rad/s: the arm could stop dead within one period),
+    # but the arm's balance of torques says it is still turning
     run = emulate("H3", 10.0, golfer_swing=h3_swing, fault=Fault("stuck", "resolver", 0.305))
-    assert not run.robot.fault_report()["detected"]
+    report = run.robot.fault_report()
+    assert report["detected"] and report["detection_latency_s"] <= run.period_s + 1e-9
+    assert "arm's balance" in report["stop_reason"] and "resolver stuck" in report["stop_reason"]
 
 
 def test_a_healthy_swing_trips_no_check(h3_swing):
@@ -208,3 +211,50 @@ def test_the_jump_gate_is_the_acceleration_limit_plus_the_noise():
         jumped = sample(4, arm_rate=5.0)
         jumped = dataclasses.replace(jumped, arm_angle_rad=jumped.arm_angle_rad + change)
         assert controller_after([*samples, jumped]).stopped is stops
+
+
+def test_a_noisy_force_sensor_that_repeats_its_reading_five_times_is_stuck():
+    config = ImpedanceConfig(
+        golfer_arm_inertia_kg_m2=0.06, period_s=1e-3, shoulder_torque=Constant(0.0), six_axis_noisy=True
+    )
+    for repeats, stops in ((4, False), (5, True)):
+        controller = ImpedanceController(config)
+        live = [sample(n, arm_rate=5.0, force_tx_N=4.0 + 0.05 * n) for n in range(4)]
+        frozen = [sample(n, arm_rate=5.0, force_tx_N=4.0 + 0.05 * 3) for n in range(4, 4 + repeats)]
+        for m in [*live, *frozen]:
+            controller.step(m)
+        assert controller.stopped is stops, controller.stop_reason
+    assert "6-axis force sensor stuck: the same reading (TX 4.15 N, TY 1.50 N) 6 samples" in controller.stop_reason
+    # the same readings from a sensor that is not known to be noisy (an ideal one) are no evidence
+    assert not controller_after([*live, *frozen]).stopped
+
+
+def arm_balance_samples(count: int, torque_error_Nm: float) -> list[Measurement]:
+    """An arm accelerating at 100 rad/s^2 from rest, the driver reading back its torque + ``torque_error_Nm``."""
+    inertia, lever, accel, dt = 0.082 + 0.26 * 0.3**2, 0.3, 100.0, 1e-3
+    samples = []
+    for n in range(count):
+        tx = 4.0 + 0.01 * n  # beta = -pi/2: L1 f_s = -L1 TX; N_r = -F_n b
+        torque = inertia * accel + lever * tx + 20.0 * 0.03 + torque_error_Nm
+        samples.append(
+            sample(n, arm_angle_rad=ALPHA0 + 0.5 * accel * (n * dt) ** 2, force_tx_N=tx, motor_torque_Nm=torque)
+        )
+    return samples
+
+
+def test_the_arm_balance_cross_check_trips_at_its_gate():
+    config = ImpedanceConfig(
+        golfer_arm_inertia_kg_m2=0.06, period_s=1e-3, shoulder_torque=Constant(0.0), robot_arm_inertia_kg_m2=0.082
+    )
+    gate = ImpedanceController(config).balance_gate_Nm
+    assert gate == pytest.approx(6 * math.sqrt(6) * config.resolver_std_rad * (0.082 + 0.26 * 0.09) / 0.01**2 + 0.35)
+    for error, stops in ((0.0, False), (0.95 * gate, False), (1.05 * gate, True), (-1.05 * gate, True)):
+        controller = ImpedanceController(config)
+        for m in arm_balance_samples(40, error):
+            controller.step(m)
+        assert controller.stopped is stops, (error, controller.stop_reason)
+        if not stops:
+            # the residual is the motion's torque (J alpha'') minus the torques read: here -error
+            assert controller.last.balance_residual_Nm == pytest.approx(-error, abs=1e-6)
+    assert "sensor disagreement: the arm's balance is off by +" in controller.stop_reason
+    assert "cross-check of the resolver with the driver's torque and the force sensors" in controller.stop_reason

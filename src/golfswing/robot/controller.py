@@ -7,8 +7,10 @@ with no knowledge of what produces the measurements.  Each period it
    outside the workspace, a clock that did not advance by one period, a motor
    driver that cannot deliver the torque limit, readings that jump further
    than the joints can accelerate or forces faster than they can change, the
-   load cell and the encoder disagreeing about the stopper) and stops for good
-   with the brake on if anything is wrong (docs/robot.md, "Faults");
+   load cell and the encoder disagreeing about the stopper, a noisy force
+   sensor repeating its reading to the bit, the arm's own balance of torques
+   contradicting the resolver) and stops for good with the brake on if
+   anything is wrong (docs/robot.md, "Faults");
 2. filters the resolver angle with the constant-gain Kalman filter and
    differences the filtered velocity for the arm acceleration;
 3. reconstructs the reaction force and torque from the club on the arm,
@@ -487,11 +489,19 @@ class ImpedanceController:
         """Why the arm balance failed, naming the force sensor whose reading froze if one did."""
         cfg = self.config
         suspect = "the resolver, the driver's torque read-back or a force sensor is wrong"
-        if forces_before is not None:
-            if (m.force_tx_N, m.force_ty_N) == forces_before[:2]:
-                suspect = "the 6-axis force sensor's reading has not changed: 6-axis force sensor stuck"
-            elif m.stopper_force_N == forces_before[2] and m.stopper_force_N > cfg.stopper_contact_force_N:
-                suspect = "the 1-axis force sensor's reading has not changed: 1-axis force sensor stuck"
+        off_stopper = abs(m.wrist_angle_rad - cfg.stopper_angle_rad) > cfg.stopper_tolerance_rad
+        if self._alpha == self._alpha_before:
+            suspect = "the resolver's reading has not changed: resolver stuck"
+        elif forces_before is not None and (m.force_tx_N, m.force_ty_N) == forces_before[:2]:
+            suspect = "the 6-axis force sensor's reading has not changed: 6-axis force sensor stuck"
+        elif (
+            forces_before is not None
+            and m.stopper_force_N == forces_before[2]
+            and m.stopper_force_N > cfg.stopper_contact_force_N
+        ):
+            suspect = "the 1-axis force sensor's reading has not changed: 1-axis force sensor stuck"
+        elif off_stopper and m.wrist_angle_rad == self._beta_prev:
+            suspect = "the encoder's reading has not changed: encoder stuck"
         return (
             f"sensor disagreement: the arm's balance is off by {residual:+.2f} N m over the last "
             f"{2 * self.balance_window_periods} periods (limit {self.balance_gate_Nm:.2f} N m; cross-check of the "

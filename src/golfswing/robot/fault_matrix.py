@@ -38,17 +38,14 @@ EXPECTED: dict[tuple[str, str], Expectation] = {
     ("stuck", "resolver"): Expectation("jump check: no change although the arm was turning", "stuck"),
     ("stuck", "encoder"): Expectation("jump check: no change although the club was turning", "stuck"),
     ("stuck", "six-axis"): Expectation(
-        "none",
-        "",
-        "undetected",
-        "nothing else measures the club's force, and a frozen force is a force the club could exert",
+        "frozen reading: the same TX and TY 6 samples running (ideal sensors: the arm-balance cross-check)",
+        "stuck",
+        "later",
     ),
     ("stuck", "one-axis"): Expectation(
-        "cross-check with the encoder once the club leaves the stopper",
-        "sensor disagreement",
+        "frozen reading: the same F_n 6 samples running (ideal sensors: the arm-balance cross-check)",
+        "stuck",
         "later",
-        "while the club rests on the stopper a frozen load is a possible load; the encoder contradicts it "
-        "only once the club is 1 deg off the stopper",
     ),
     **{
         ("stale", t): Expectation("sample counter did not advance", "stale")
