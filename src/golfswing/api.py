@@ -49,11 +49,11 @@ from golfswing.validation import Plausible, checked
 from golfswing.visualisation.explorer import DEFAULT_PORT
 
 if TYPE_CHECKING:
-    from golfswing.robot.experiments import emulate
     from golfswing.analysis.capture.result import CaptureResult
     from golfswing.analysis.optimal_result import OptimalSwingResult
     from golfswing.analysis.study import StudyResult, StudySpec
     from golfswing.analysis.sweeps import SweepResult
+    from golfswing.robot.experiments import emulate
     from golfswing.simulation.flight import FlightResult
     from golfswing.simulation.shot import ShotResult
 
