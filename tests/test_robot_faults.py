@@ -190,6 +190,7 @@ OFF_STOPPER = {"wrist_angle_rad": BETA0 + math.radians(2.0), "stopper_force_N": 
         ({}, {"sample_counts": (3, 4, 4, 4)}, "resolver stale"),
         ({}, {"sample_counts": (4, 4, 4, 6)}, "1-axis force sensor sample counter jumped"),
         ({}, {"motor_torque_limit_Nm": 30.0}, "motor saturation"),
+        ({}, {"motor_torque_Nm": math.nan}, "motor driver: motor_torque_Nm is not a finite number"),
         ({}, {"force_ty_N": 1.5 + 60.0}, "6-axis force sensor TY spike"),
         (OFF_STOPPER, {"stopper_force_N": 20.0}, "sensor disagreement"),
         ({}, {"arm_angle_rad": ALPHA0 + 5.0 * 3e-3}, "resolver stuck"),  # the reading of period 3 again

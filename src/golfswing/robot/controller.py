@@ -528,6 +528,7 @@ FIELD_SENSORS = {
     "force_ty_N": "6-axis force sensor",
     "stopper_force_N": "1-axis force sensor",
     "motor_torque_limit_Nm": "motor driver",
+    "motor_torque_Nm": "motor driver",
 }
 
 
