@@ -35,9 +35,9 @@ def terminal(function, direction):
 )
 def test_bit_identical_to_solve_ivp(method, events, t_end, status):
     y0 = np.array([1.0, 0.0])
-    ours = scipy_rk.solve(method, pendulum, (0.0, t_end), y0, events, 1e-10, 1e-10, np.inf)
+    ours = scipy_rk.solve(method, pendulum, (0.0, t_end), y0, events, 1e-8, 1e-8, np.inf)
     ref = solve_ivp(
-        pendulum, (0.0, t_end), y0, method=method, rtol=1e-10, atol=1e-10, events=events or None, dense_output=True
+        pendulum, (0.0, t_end), y0, method=method, rtol=1e-8, atol=1e-8, events=events or None, dense_output=True
     )
     assert ours.status == ref.status == status and ours.nfev == ref.nfev
     assert ours.t == ref.t[-1] and np.array_equal(ours.y, ref.y[:, -1])
