@@ -18,7 +18,7 @@ from golfswing.actuation.profiles import Constant
 from golfswing.cli.main import main
 from golfswing.errors import ParameterError
 from golfswing.robot import RobotConfig, SensorSuite, emulate
-from golfswing.robot.controller import ImpedanceConfig, ImpedanceController
+from golfswing.robot.controller import ImpedanceConfig, ImpedanceController, frozen_repeats
 from golfswing.robot.fault_matrix import EXPECTED, matrix_faults, matrix_markdown
 from golfswing.robot.faults import KINDS, Fault
 from golfswing.robot.golfers import GOLFERS, simulate_golfer
@@ -216,7 +216,7 @@ def test_the_jump_gate_is_the_acceleration_limit_plus_the_noise():
 
 def test_a_noisy_force_sensor_that_repeats_its_reading_five_times_is_stuck():
     config = ImpedanceConfig(
-        golfer_arm_inertia_kg_m2=0.06, period_s=1e-3, shoulder_torque=Constant(0.0), six_axis_noisy=True
+        golfer_arm_inertia_kg_m2=0.06, period_s=1e-3, shoulder_torque=Constant(0.0), six_axis_frozen_repeats=5
     )
     for repeats, stops in ((4, False), (5, True)):
         controller = ImpedanceController(config)
@@ -228,6 +228,17 @@ def test_a_noisy_force_sensor_that_repeats_its_reading_five_times_is_stuck():
     assert "6-axis force sensor stuck: the same reading (TX 4.15 N, TY 1.50 N) 6 samples" in controller.stop_reason
     # the same readings from a sensor that is not known to be noisy (an ideal one) are no evidence
     assert not controller_after([*live, *frozen]).stopped
+
+
+def test_the_repeats_that_mean_frozen_follow_from_the_noise():
+    # 6-axis: 0.2 N of noise on 0.05 N steps, two channels; load cell: 0.1 N on 0.02 N, one channel
+    modelled = ImpedanceConfig.for_sensors(0.06, 1e-3, SensorSuite())
+    assert (modelled.six_axis_frozen_repeats, modelled.one_axis_frozen_repeats) == (4, 7)
+    ideal = ImpedanceConfig.for_sensors(0.06, 1e-3, SensorSuite().ideal())
+    assert (ideal.six_axis_frozen_repeats, ideal.one_axis_frozen_repeats) == (0, 0)
+    p = 1.0 / (5.0 * math.sqrt(2.0 * math.pi))  # the load cell's chance of its likeliest step
+    assert p**7 / math.sqrt(8) < 1e-8 <= p**6 / math.sqrt(7)
+    assert frozen_repeats(0.5, channels=1) == 0  # less than a step of noise: a repeat proves nothing
 
 
 def arm_balance_samples(count: int, torque_error_Nm: float) -> list[Measurement]:

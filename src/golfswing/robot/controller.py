@@ -101,11 +101,10 @@ class ImpedanceConfig:
     balance_window_s: float = 0.01
     balance_allowance_Nm: float = 0.25
     balance_allowance_rate_Nm_s: float = 100.0
-    # the frozen-reading check: a force sensor whose noise spans at least one converter step (``*_noisy``) cannot
-    # repeat its reading to the bit ``frozen_repeats`` times running unless its converter froze
-    six_axis_noisy: bool = False
-    one_axis_noisy: bool = False
-    frozen_repeats: int = 5
+    # the frozen-reading check: a noisy force sensor repeating its reading to the bit this many times running
+    # has frozen (0: check off; ``for_sensors`` works them out from the noise with :func:`frozen_repeats`)
+    six_axis_frozen_repeats: int = 0
+    one_axis_frozen_repeats: int = 0
 
     def __post_init__(self) -> None:
         check_fields(self, "controller")  # types first: the checks below compare numbers
@@ -180,10 +179,12 @@ class ImpedanceConfig:
             "resolver_std_rad": resolver_std,
             "encoder_resolution_rad": sensors.encoder.resolution_rad,
             "kalman": kalman,
-            "six_axis_noisy": not sensors.six_axis.ideal
-            and sensors.six_axis.noise_std_N >= sensors.six_axis.resolution_N,
-            "one_axis_noisy": not sensors.one_axis.ideal
-            and sensors.one_axis.noise_std_N >= sensors.one_axis.resolution_N,
+            "six_axis_frozen_repeats": 0
+            if sensors.six_axis.ideal
+            else frozen_repeats(sensors.six_axis.noise_std_N / sensors.six_axis.resolution_N, channels=2),
+            "one_axis_frozen_repeats": 0
+            if sensors.one_axis.ideal
+            else frozen_repeats(sensors.one_axis.noise_std_N / sensors.one_axis.resolution_N, channels=1),
         }
         values.update(overrides)
         return cls(golfer_arm_inertia_kg_m2, period_s, **values)
@@ -430,11 +431,12 @@ class ImpedanceController:
                         f"(a healthy swing stays within {gate:.0f} N)"
                     )
         six, one = self._repeated(m, self._forces_prev)
-        for noisy, repeats, name, reading in (
-            (cfg.six_axis_noisy, six, "6-axis force sensor", f"TX {m.force_tx_N:.2f} N, TY {m.force_ty_N:.2f} N"),
-            (cfg.one_axis_noisy, one, "1-axis force sensor", f"F_n {m.stopper_force_N:.2f} N"),
+        six_reading = f"TX {m.force_tx_N:.2f} N, TY {m.force_ty_N:.2f} N"
+        for limit, repeats, name, reading in (
+            (cfg.six_axis_frozen_repeats, six, "6-axis force sensor", six_reading),
+            (cfg.one_axis_frozen_repeats, one, "1-axis force sensor", f"F_n {m.stopper_force_N:.2f} N"),
         ):
-            if noisy and repeats >= cfg.frozen_repeats:
+            if limit and repeats >= limit:
                 return (
                     f"sensor fault: {name} stuck: the same reading ({reading}) {repeats + 1} samples running, "
                     "although its noise spans several converter steps"
@@ -517,6 +519,27 @@ class ImpedanceController:
             return wrapped
         turn = (wrapped - self._alpha_prev_wrapped + math.pi) % TWO_PI - math.pi
         return self._alpha + turn
+
+
+FROZEN_FALSE_ALARM_PER_PERIOD = 1e-8
+
+
+def frozen_repeats(noise_steps: float, channels: int, false_alarm: float = FROZEN_FALSE_ALARM_PER_PERIOD) -> int:
+    """How many repeats of a reading to the bit mean a frozen converter (0: none do; the check is off).
+
+    A live reading of a force that holds still, with Gaussian noise of ``noise_steps`` converter steps,
+    gives n + 1 equal samples with a chance of about p^n / sqrt(n + 1), p = 1 / (noise_steps sqrt(2 pi))
+    the chance of the most likely step, per channel; the answer is the least n that makes it, for all
+    ``channels`` at once, smaller than ``false_alarm`` per period.  A sensor with less than one step of
+    noise can legitimately repeat itself: 0.
+    """
+    if not noise_steps >= 1.0:
+        return 0
+    p = 1.0 / (noise_steps * math.sqrt(2.0 * math.pi))
+    n = 2
+    while (p**n / math.sqrt(n + 1)) ** channels >= false_alarm:
+        n += 1
+    return n
 
 
 #: The sensors in the order of Measurement.sample_counts, and the sensor behind each reading.

@@ -38,12 +38,12 @@ EXPECTED: dict[tuple[str, str], Expectation] = {
     ("stuck", "resolver"): Expectation("jump check: no change although the arm was turning", "stuck"),
     ("stuck", "encoder"): Expectation("jump check: no change although the club was turning", "stuck"),
     ("stuck", "six-axis"): Expectation(
-        "frozen reading: the same TX and TY 6 samples running (ideal sensors: the arm-balance cross-check)",
+        "frozen reading: the same TX and TY 5 samples running (ideal sensors: the arm-balance cross-check)",
         "stuck",
         "later",
     ),
     ("stuck", "one-axis"): Expectation(
-        "frozen reading: the same F_n 6 samples running (ideal sensors: the arm-balance cross-check)",
+        "frozen reading: the same F_n 8 samples running (ideal sensors: the arm-balance cross-check)",
         "stuck",
         "later",
     ),
