@@ -315,13 +315,16 @@ def test_a_shoulder_power_bound_needs_the_shoulder_as_a_control_and_a_plausible_
 
 
 @pytest.mark.cli("optimize --model")
-def test_the_model_option_refuses_a_mismatch_and_the_unsolved_flexible_model_in_one_line(capsys):
+def test_the_model_option_refuses_a_mismatch_and_the_flexible_models_unsolved_objectives_in_one_line(capsys):
     code, out, err = run_in_process(capsys, "optimize", "--model", "flexible", "--preset", "lampsa-driver")
     assert code == 2 and out == "" and err.count("\n") == 1
     assert "--model flexible: the parameters are for the 'rigid' model" in err
-    code, out, err = run_in_process(capsys, "optimize", "--model", "flexible")  # its default preset, driver
+    # its default preset, driver: only the head speed is solved for the flexible model (tests/test_optimal_flexible.py)
+    code, out, err = run_in_process(
+        capsys, "optimize", "--model", "flexible", "--objective", "min-wrist-effort", "--target-head-speed-m-s", "40"
+    )
     assert code == 2 and out == "" and err.count("\n") == 1
-    assert "'flexible' model is not solved yet" in err
+    assert "--objective: not solved for the flexible model" in err
 
 
 @pytest.mark.cli("optimize --params")

@@ -671,6 +671,7 @@ def optimize(
     mesh_tolerance: float = 1e-5,
     baseline: bool = True,
     progress: Callable[[OptimizationProgress], None] | None = None,
+    n_modes: int | None = None,
 ) -> OptimalSwingResult:
     """The best wrist (and shoulder) torque history within the golfer's limits, verified by re-simulation.
 
@@ -686,8 +687,8 @@ def optimize(
     Parameters
     ----------
     params
-        A rigid parameter set, or the path of a TOML parameter file (the flexible model is refused: not solved
-        yet).
+        A rigid or flexible parameter set, or the path of a TOML parameter file (the flexible model solves the
+        head-speed objective under the wrist bound, with the preset's shoulder torque).
     preset
         A shipped preset's name instead (default ``lampsa-driver``, or the model's default preset).
     model
@@ -722,6 +723,8 @@ def optimize(
         Called with an :class:`~golfswing.analysis.optimal_progress.OptimizationProgress` (stage, message,
         fraction done, IPOPT iteration) at every stage and IPOPT iteration, on the calling thread; an exception
         it raises stops the run within one iteration and propagates (how a page cancels a run).
+    n_modes
+        Flexible model only: the number of shaft modes to solve with (default: the parameters').
 
     Returns
     -------
@@ -780,6 +783,7 @@ def optimize(
         mesh_tolerance=mesh_tolerance,
         baseline=baseline,
         progress=progress,
+        n_modes=n_modes,
     )
 
 

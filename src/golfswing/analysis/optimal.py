@@ -134,6 +134,10 @@ class OptimalSwingProblem:
         """The wrist may not cock past its initial angle (rad)."""
         return float(self.model.initial_state()[0][WRIST])
 
+    def transcribed(self, structure: Sequence[Arc], degree: int = 3) -> co.Problem:
+        """This problem with a given arc structure as a collocation problem (a model's problem may add to it)."""
+        return transcribe(self, structure, degree)
+
 
 # -- the structure of a solution: which arcs, in which order ------------------------------------------------------
 
@@ -754,7 +758,7 @@ def solve_optimal_swing(
     reporter = _Reporter(progress)
     solver_time = 0.0
     base = default_structure(max(8, free_intervals // 3), free_intervals)
-    first_problem = co.Transcription(transcribe(problem, base), _ipopt(on_iteration=reporter.hook))
+    first_problem = co.Transcription(problem.transcribed(base), _ipopt(on_iteration=reporter.hook))
     records: list[StartRecord] = []
     best: co.OCPSolution | None = None
     first_total = sum(arc.intervals for arc in base)
@@ -797,7 +801,7 @@ def solve_optimal_swing(
             len(meshes) / (max_refinements + 1),
         )
         started = time.perf_counter()
-        attempt = co.solve(transcribe(problem, current), guess, _ipopt(on_iteration=reporter.hook))
+        attempt = co.solve(problem.transcribed(current), guess, _ipopt(on_iteration=reporter.hook))
         elapsed = time.perf_counter() - started
         solver_time += elapsed
         if not attempt.success:

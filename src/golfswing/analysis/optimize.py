@@ -116,25 +116,52 @@ def optimize_swing(
     free_intervals: int | None = None,
     baseline: bool = True,
     progress: ProgressCallback | None = None,
+    n_modes: int | None = None,
 ) -> OptimalSwingResult:
-    """Solve, refine and verify the optimal swing (see the module docstring).
+    """Solve, refine and verify the optimal swing (see the module docstring); flexible parameters go to
+    :func:`golfswing.analysis.optimal_flexible.optimize_flexible_swing` (head speed under the wrist bound).
 
     ``progress`` hears of each stage and IPOPT iteration (:mod:`golfswing.analysis.optimal_progress`); an
     exception it raises stops the run and propagates.
     """
     from golfswing.actuation.profiles import parse_torque_spec
     from golfswing.models import build_model
+    from golfswing.params.flexible import FlexibleParams
     from golfswing.params.normalized import NormalizedParams
     from golfswing.params.rigid import RigidParams
 
     started = time.perf_counter()
     if isinstance(params, NormalizedParams):
         raise ParameterError("optimize: the normalized model (Chapter 4) has no optimal-control problem; use a preset")
+    if isinstance(params, FlexibleParams):
+        from golfswing.analysis.optimal_flexible import FREE_INTERVALS, optimize_flexible_swing
+
+        refused = {
+            "--objective": objective != "head-speed",
+            "--target-head-speed-m-s": target_head_speed_m_s is not None,
+            "--ball-position-m": ball_position_m is not None,
+            "--shoulder-torque-max": shoulder_torque_max_Nm is not None,
+            "--shoulder-power-max-W": shoulder_power_max_W is not None,
+        }
+        for option, given in refused.items():
+            if given:
+                raise ParameterError(f"{option}: not solved for the flexible model (head speed under the wrist bound)")
+        return optimize_flexible_swing(
+            params,
+            wrist_torque_max_Nm=wrist_torque_max_Nm,
+            criterion=criterion,
+            shoulder=parse_torque_spec(shoulder) if isinstance(shoulder, str) else shoulder,
+            mesh_tolerance=mesh_tolerance,
+            baseline=baseline,
+            n_modes=n_modes,
+            free_intervals=free_intervals or FREE_INTERVALS,
+        )
+    if n_modes is not None:
+        raise ParameterError(f"--modes {n_modes}: only for the flexible model, not the {params.model!r} one")
     if not isinstance(params, RigidParams):
-        # measured: the flexible driver's first solve does not converge in 150 IPOPT iterations at 0.35 s each
         raise ParameterError(
-            f"optimize: the {params.model!r} model is not solved yet (its collocation does not converge in "
-            "reasonable time; docs/optimal-control.md); use a rigid preset such as lampsa-driver"
+            f"optimize: the {params.model!r} model has no optimal-control problem here; use a rigid preset "
+            "such as lampsa-driver"
         )
     model = build_model(params)
     if shoulder is None:

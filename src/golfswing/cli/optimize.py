@@ -16,7 +16,15 @@ from golfswing.errors import ParameterError
     "--model",
     type=click.Choice(["rigid", "flexible"]),
     default=None,
-    help="Model family: refuse parameters of another one (flexible: refused, not solved yet).",
+    help="Model family: refuse parameters of another one (flexible: head speed under the wrist bound).",
+)
+@click.option(
+    "--modes",
+    "n_modes",
+    type=click.IntRange(1, 3),
+    default=None,
+    metavar="M",
+    help="Flexible model: solve with M shaft modes (default: the parameters').",
 )
 @click.option(
     "--wrist-torque-max",
@@ -100,6 +108,7 @@ def optimize_command(**options: Any) -> None:
             shoulder_power_max_W=options["shoulder_power_max_w"],
             mesh_tolerance=options["mesh_tolerance"],
             baseline=not options["no_baseline"],
+            n_modes=options["n_modes"],
         )
     except ParameterError as exc:
         raise ParameterError(_option_named(str(exc))) from None

@@ -1,0 +1,291 @@
+"""The best swing of the flexible-shaft model (Chapter 3): the rigid problem's phases on the flexible equations.
+
+The problem is :class:`~golfswing.analysis.optimal.OptimalSwingProblem`'s
+(the lock with its holding torque >= -T, then |G2| <= T, free release and
+impact times, the same arcs and steps of :func:`~golfswing.analysis.optimal.solve_optimal_swing`)
+on the generated CasADi equations of the flexible model
+(``golfswing.models.generated.flexible_m<m>_casadi``), whose head velocity
+counts the shaft tip's velocity (eq 3-36), as the flexible ``simulate`` path does.
+Four things differ, each because the shaft vibrates:
+
+- **the first maximum**: the ordinary path's impact by the maximum criterion
+  is the *first* maximum of v_h after the release (eq 3-35), and a vibrating
+  shaft gives v_h many; every free arc therefore keeps d v_h/dt >= 0 at its
+  first node and collocation points (the vertical criterion likewise keeps
+  the club short of vertical), else the optimum ends on a later maximum the
+  ordinary path never reaches;
+- **continuous torque on free-control arcs**: there the wrist torque is
+  piecewise linear and continuous (``control_order=1``), so that d v_h/dt has
+  no jumps between the collocation points where the first-maximum constraint
+  is checked (measured: with piecewise-constant torque the re-simulated
+  impact came 90 ms early, on a dip between two points);
+- **a bound on the modal amplitudes**, |q_i| <= ``modal_bound_m`` (default
+  15 % of the shaft's length): without it the first solves ended on
+  under-resolved meshes with the tip 0.2 m off the shaft's line; an optimum on
+  that bound is refused, never reported;
+- **the stopper** holds only where the parameters have one (``wrist.stopper``):
+  the ``driver`` preset's human wrist may re-cock after the release.
+
+The Chapter 2 grid searches are rigid-only; the baseline here is the same grid
+(whole degrees of arm angle, NW, PW, AW, PAW at the same T) run on the
+flexible model (:func:`flexible_grid_baseline`), on the compiled flexible
+kernel (:mod:`golfswing.simulation.fast_flexible`) where it applies, each
+action's best re-run on the ordinary path.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from golfswing.analysis import optimal as op
+from golfswing.analysis.optimal_result import GridBaseline, OptimalSwingResult
+from golfswing.errors import OptimizationError, ParameterError, SwingError
+from golfswing.models.base import WRIST
+from golfswing.simulation import collocation as co
+
+if TYPE_CHECKING:
+    from golfswing.actuation.profiles import TorqueProfile
+    from golfswing.models.flexible import FlexibleSwingModel
+    from golfswing.params.flexible import FlexibleParams
+    from golfswing.simulation.result import SwingResult
+
+#: The default bound on each modal amplitude, as a share of the shaft's length.
+MODAL_BOUND_SHARE = 0.15
+#: An optimum within this share of the modal bound rests on it: refused.
+MODAL_BOUND_ACTIVE = 1e-3
+#: First-solve mesh of the free phase (intervals); the shaft's first mode gets about 20 per period on the driver.
+FREE_INTERVALS = 96
+
+
+@dataclass(frozen=True)
+class FlexibleSwingProblem(op.OptimalSwingProblem):
+    """The optimal-swing problem on the flexible model (head speed under a wrist-torque bound).
+
+    ``modal_bound_m`` bounds each modal amplitude |q_i| (m); None: 15 % of the shaft's length.
+    """
+
+    modal_bound_m: float | None = None
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.objective != "head-speed":
+            raise ParameterError(f"--objective {self.objective}: the flexible model solves only head-speed")
+        if self.ball_position_m is not None:
+            raise ParameterError("--ball-position-m: not solved for the flexible model (only the free impact)")
+        if self.shoulder_is_control:
+            raise ParameterError("--shoulder-torque-max: not solved for the flexible model (the preset's profile)")
+        B = self.modal_bound_m
+        if B is not None and not (math.isfinite(B) and B > 0):
+            raise ParameterError(f"modal_bound_m: must be a positive length in m, got {B!r}")
+
+    @property
+    def modal_bound(self) -> float:
+        """|q_i| <= this (m)."""
+        if self.modal_bound_m is not None:
+            return float(self.modal_bound_m)
+        return MODAL_BOUND_SHARE * float(self.params.shaft.length_m)  # type: ignore[attr-defined]
+
+    @property
+    def stopper_angle_rad(self) -> float:
+        """The initial wrist angle where the parameters have a stopper, else -inf (no bound)."""
+        if self.model.stopper_angle is None:
+            return -math.inf
+        return float(self.model.initial_state()[0][WRIST])
+
+    @cached_property
+    def symbolic(self) -> op.SymbolicSwing:
+        return op.SymbolicSwing(self)
+
+    def transcribed(self, structure: Sequence[op.Arc], degree: int = 3) -> co.Problem:
+        """The rigid problem's transcription with the shaft's constraints added (module docstring)."""
+        problem = op.transcribe(self, structure, degree)
+        sym, n = self.symbolic, self.model.n_dof
+        B = self.modal_bound
+        phases = []
+        for phase, arc in zip(problem.phases, structure):
+            lower = list(phase.state_lower) if phase.state_lower is not None else [-math.inf] * (2 * n)
+            upper = list(phase.state_upper) if phase.state_upper is not None else [math.inf] * (2 * n)
+            for i in range(2, n):
+                lower[i], upper[i] = max(lower[i], -B), min(upper[i], B)
+            path = list(phase.path)
+            order = phase.control_order
+            if arc.wrist == "free":
+                names = {c.name for c in path}
+                if self.criterion == "maximum" and "head_speed_rising" not in names:
+                    path.append(co.PathConstraint("head_speed_rising", sym.head_acceleration_x, 0.0, math.inf))
+                if self.criterion == "vertical":
+                    path.append(
+                        co.PathConstraint(
+                            "club_before_vertical", lambda x, u, t: sym.club_angle(x), -math.inf, 1.5 * math.pi
+                        )
+                    )
+                if arc.level is None:
+                    order = 1
+            phases.append(
+                dataclasses.replace(phase, state_lower=lower, state_upper=upper, path=path, control_order=order)
+            )
+        return dataclasses.replace(problem, phases=phases)
+
+
+# -- the grid baseline on the flexible model -------------------------------------------------------------------
+
+
+def _swing_runner(model: FlexibleSwingModel, shoulder: TorqueProfile, criterion: str) -> Any:
+    """wrist -> head speed (m/s) of the swing: the compiled flexible kernel where it applies, else the ordinary path."""
+    from golfswing.actuation.wrist import NaturalRelease
+    from golfswing.analysis.criteria import get_criterion
+    from golfswing.simulation.fast_flexible import FlexibleKernel, kernel_supports
+    from golfswing.simulation.swing import simulate_swing
+
+    if kernel_supports(model, NaturalRelease(), shoulder):
+        kernel = FlexibleKernel(model, shoulder, get_criterion(criterion))
+        return lambda wrist: float(kernel.swing(wrist).head_speed)
+    return lambda wrist: float(simulate_swing(model, wrist, shoulder, criterion).head_speed)
+
+
+def flexible_grid_baseline(
+    model: FlexibleSwingModel, shoulder: TorqueProfile, torque: float, criterion: str
+) -> GridBaseline:
+    """The best NW, PW, AW and PAW swing of the flexible model at wrist torque T, angles in whole degrees.
+
+    The grid of Chapter 2 (eqs 2-10..2-14): PW releases from the first whole degree past the natural release
+    until the lock would need more than T; AW onsets from there to the NW swing's impact angle; PAW every
+    PW release with every onset from it on.  Each action's best is re-run on the ordinary path, whose head
+    speed is the one reported.
+    """
+    from golfswing.actuation.wrist import ActiveWrist, NaturalRelease, PassiveActiveWrist, PassiveWrist, WristTorque
+    from golfswing.errors import TorqueLimitExceeded
+    from golfswing.simulation.swing import simulate_swing
+
+    nw = simulate_swing(model, NaturalRelease(), shoulder, criterion)
+    if nw.release is None:
+        raise OptimizationError("the flexible NW swing has no natural release: no grid baseline")
+    run = _swing_runner(model, shoulder, criterion)
+    first = math.floor(nw.release.arm_angle_deg) + 1
+    last = math.ceil(nw.impact.arm_angle_deg)
+    candidates: dict[str, list[tuple[float, Any, dict[str, float | None]]]] = {"PW": [], "AW": [], "PAW": []}
+
+    def attempt(action: str, wrist: Any, row: dict[str, float | None]) -> bool:
+        try:
+            candidates[action].append((run(wrist), wrist, row))
+        except TorqueLimitExceeded:
+            return False
+        except SwingError:
+            pass
+        return True
+
+    releases = []
+    for r in range(first, last):
+        if not attempt("PW", PassiveWrist(float(r), torque), {"release_deg": float(r)}):
+            break
+        releases.append(r)
+    for o in range(first, last):
+        attempt("AW", ActiveWrist(WristTorque(torque), float(o)), {"onset_deg": float(o)})
+    for r in releases:
+        for o in range(r, last):
+            wrist = PassiveActiveWrist(float(r), WristTorque(torque), float(o))
+            attempt("PAW", wrist, {"release_deg": float(r), "onset_deg": float(o)})
+    speeds = {"NW": float(nw.head_speed)}
+    rows: dict[str, dict[str, float | None]] = {
+        "NW": {"head_speed_m_s": float(nw.head_speed), "ball_position_m": float(nw.ball_position)}
+    }
+    swings: dict[str, SwingResult] = {"NW": nw}
+    for action, found in candidates.items():
+        if not found:
+            continue
+        _, wrist, row = max(found, key=lambda c: c[0])
+        swing = simulate_swing(model, wrist, shoulder, criterion)
+        speeds[action] = float(swing.head_speed)
+        rows[action] = {**row, "head_speed_m_s": float(swing.head_speed), "ball_position_m": float(swing.ball_position)}
+        swings[action] = swing
+    best = max(speeds, key=lambda a: speeds[a])
+    note = (
+        f"Chapter 2 grid (whole degrees) on the flexible model, {model.n_modes} mode(s); "
+        f"{sum(len(c) for c in candidates.values())} swings"
+    )
+    baseline = GridBaseline(speeds, rows, best, swings[best], note=note)
+    object.__setattr__(baseline, "_swings", swings)
+    return baseline
+
+
+# -- the solve --------------------------------------------------------------------------------------------------
+
+
+def with_modes(params: FlexibleParams, n_modes: int | None) -> FlexibleParams:
+    """The parameters with ``n_modes`` shaft modes (None: as they are)."""
+    if n_modes is None or n_modes == params.shaft.n_modes:
+        return params
+    shaft = dataclasses.replace(params.shaft, n_modes=n_modes, modal_damping_N_s_m=params.shaft.damping(n_modes))
+    return dataclasses.replace(params, shaft=shaft)
+
+
+def modal_peak(solution: co.OCPSolution, n_dof: int) -> float:
+    """The largest |q_i| over the solution's nodes and collocation points (m)."""
+    values = [np.abs(p.point_states[:, :, 2:n_dof]).max(initial=0.0) for p in solution.phases]
+    values += [np.abs(p.node_states[:, 2:n_dof]).max(initial=0.0) for p in solution.phases]
+    return float(max(values))
+
+
+def optimize_flexible_swing(
+    params: FlexibleParams,
+    *,
+    wrist_torque_max_Nm: float = 15.0,
+    criterion: str = "maximum",
+    shoulder: TorqueProfile | None = None,
+    mesh_tolerance: float = 1e-5,
+    baseline: bool = True,
+    n_modes: int | None = None,
+    free_intervals: int = FREE_INTERVALS,
+    modal_bound_m: float | None = None,
+) -> OptimalSwingResult:
+    """Solve, refine and verify the optimal flexible swing (the steps of :func:`golfswing.analysis.optimize`).
+
+    Raises :class:`~golfswing.errors.OptimizationError` when no start converges, the mesh does not settle, the
+    optimum rests on the modal bound, or the re-simulation disagrees.
+    """
+    from golfswing.actuation.profiles import parse_torque_spec
+    from golfswing.actuation.wrist import NaturalRelease
+    from golfswing.models.flexible import FlexibleSwingModel
+    from golfswing.simulation.swing import simulate_swing
+
+    started = time.perf_counter()
+    params = with_modes(params, n_modes)
+    model = FlexibleSwingModel(params)
+    if shoulder is None:
+        shoulder = parse_torque_spec(params.setup.shoulder_torque)
+    problem = FlexibleSwingProblem(
+        params=params,
+        model=model,
+        shoulder=shoulder,
+        wrist_torque_max_Nm=wrist_torque_max_Nm,
+        criterion=criterion,
+        modal_bound_m=modal_bound_m,
+    )
+    if baseline:
+        grid: GridBaseline | None = flexible_grid_baseline(model, shoulder, wrist_torque_max_Nm, criterion)
+        starts = {f"{a} grid optimum": s for a, s in grid._swings.items()}  # type: ignore[union-attr]
+    else:
+        grid = None
+        try:
+            starts = {"NW": simulate_swing(model, NaturalRelease(), shoulder, criterion)}
+        except SwingError as exc:
+            raise OptimizationError(f"no start: the flexible NW swing does not reach impact ({exc})") from None
+    solve = op.solve_optimal_swing(problem, starts, free_intervals=free_intervals, mesh_tolerance=mesh_tolerance)
+    peak = modal_peak(solve.solution, model.n_dof)
+    if peak >= (1.0 - MODAL_BOUND_ACTIVE) * problem.modal_bound:
+        raise OptimizationError(
+            f"the optimum rests on the modal bound |q_i| <= {problem.modal_bound:g} m (reached {peak:.4g} m): "
+            "an artefact of the bound, not reported as an optimum"
+        )
+    schedule = op.schedule_of(problem, solve.solution)
+    verification = op.verify(problem, solve.solution, schedule)
+    verification.require_agreement()
+    return OptimalSwingResult(problem, solve, schedule, verification, grid, time.perf_counter() - started)

@@ -1,0 +1,127 @@
+"""Optimal control of the flexible model (issue 11 item 5): the driver with one shaft mode, its optimum against the
+flexible grid, re-simulation on the ordinary flexible path, the shaft's constraints and the failure exits."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from golfswing import optimize
+from golfswing.analysis import optimal as op
+from golfswing.analysis.optimal_flexible import FlexibleSwingProblem, modal_peak, with_modes
+from golfswing.api import resolve_params
+from golfswing.errors import ParameterError
+
+T15 = 15.0
+#: a small first mesh keeps the test lean; the refinement still runs to the default 1e-5
+FREE = 48
+
+
+@pytest.fixture(scope="module")
+def driver_1_mode():
+    from golfswing.analysis.optimize import optimize_swing
+
+    return optimize_swing(resolve_params(None, "driver"), wrist_torque_max_Nm=T15, n_modes=1, free_intervals=FREE)
+
+
+def run_in_process(capsys, *args: str) -> tuple[int, str, str]:
+    from golfswing.cli.main import main
+
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as stop:
+        main([str(a) for a in args])
+    out = capsys.readouterr()
+    return int(stop.value.code or 0), out.out, out.err
+
+
+def _problem(preset: str, criterion: str = "maximum") -> FlexibleSwingProblem:
+    from golfswing.actuation.profiles import parse_torque_spec
+    from golfswing.models.flexible import FlexibleSwingModel
+
+    params = with_modes(resolve_params(None, preset), 1)
+    return FlexibleSwingProblem(
+        params=params,
+        model=FlexibleSwingModel(params),
+        shoulder=parse_torque_spec(params.setup.shoulder_torque),
+        wrist_torque_max_Nm=T15,
+        criterion=criterion,
+    )
+
+
+@pytest.mark.parametrize("criterion, added", [("maximum", "head_speed_rising"), ("vertical", "club_before_vertical")])
+def test_the_flexible_transcription_adds_the_first_impact_the_modal_bound_and_continuous_free_torque(criterion, added):
+    problem = _problem("driver", criterion)
+    phases = problem.transcribed(op.default_structure(4, 8)).phases
+    locked, free = phases
+    bound = 0.15 * problem.params.shaft.length_m
+    for phase in phases:
+        assert phase.state_lower[2] == -bound and phase.state_upper[2] == bound  # q_1 only
+        assert all(math.isinf(v) for v in (*phase.state_upper[:2], *phase.state_upper[3:]))
+    assert added in {c.name for c in free.path} and added not in {c.name for c in locked.path}
+    assert free.control_order == 1 and locked.control_order == 0
+    # the driver has no stopper: the free wrist may re-cock (the rigid problem bounds it at its initial angle)
+    assert math.isinf(free.state_lower[op.WRIST])
+
+
+def test_a_stopper_bounds_the_free_wrist_where_the_parameters_have_one():
+    problem = _problem("robot-club")
+    free = problem.transcribed(op.default_structure(4, 8)).phases[1]
+    assert free.state_lower[op.WRIST] == pytest.approx(math.radians(-90.0))
+
+
+def test_with_modes_truncates_the_shaft_and_keeps_its_damping():
+    params = resolve_params(None, "driver")
+    one = with_modes(params, 1)
+    assert one.shaft.n_modes == 1 and one.shaft.modal_damping_N_s_m == params.shaft.modal_damping_N_s_m[:1]
+    assert with_modes(params, None) is params
+
+
+@pytest.mark.slow
+def test_the_flexible_optimum_beats_the_flexible_grid_and_re_simulates_on_the_ordinary_path(driver_1_mode):
+    best = driver_1_mode
+    grid = best.baseline
+    assert best.problem.model.n_modes == 1
+    # every NW, PW, AW and PAW swing of the flexible grid is feasible, so none may be faster
+    assert best.head_speed >= grid.best_head_speed_m_s - 1e-9
+    assert set(grid.head_speeds_m_s) >= {"NW", "AW"}
+    v = best.verification
+    assert v.agrees and abs(v.relative_difference) <= 1e-4
+    assert v.swing.model.n_modes == 1  # the same model on the ordinary path
+    assert max(v.violations.values()) < 1e-6
+    # the modal amplitudes stay inside their bound (an optimum on it is refused)
+    assert modal_peak(best.solve.solution, best.problem.model.n_dof) < 0.9 * best.problem.modal_bound
+    meshes = best.solve.meshes
+    assert len(meshes) >= 2 and meshes[-1].relative_change < 1e-5
+    assert meshes[-1].intervals > meshes[0].intervals
+
+
+@pytest.mark.slow
+def test_the_flexible_json_carries_the_rigid_keys(driver_1_mode):
+    d = json.loads(json.dumps(driver_1_mode.to_dict()))
+    for key in ("head_speed_m_s", "impact_time_s", "ball_position_m"):
+        assert np.isfinite(d["optimum"][key])
+    assert d["verification"]["resimulated_head_speed_m_s"] == pytest.approx(d["optimum"]["head_speed_m_s"], rel=1e-4)
+    assert d["baseline"]["best_grid_action"] in ("NW", "PW", "AW", "PAW")
+    assert d["mesh"]["intervals"] > 0 and d["solver"]["status"] == "Solve_Succeeded"
+    assert {"start_arm_angle_deg", "end_arm_angle_deg", "wrist", "wrist_torque_Nm"} <= set(d["phases"][0])
+
+
+def test_objectives_the_flexible_model_does_not_solve_are_refused_before_any_solve():
+    with pytest.raises(ParameterError, match="--ball-position-m: not solved for the flexible model"):
+        optimize(preset="driver", ball_position_m=0.2)
+    with pytest.raises(ParameterError, match="--modes 1: only for the flexible model"):
+        optimize(preset="lampsa-driver", n_modes=1)
+
+
+@pytest.mark.cli("optimize --modes")
+def test_a_flexible_solve_that_does_not_converge_exits_2_in_one_line(capsys, monkeypatch):
+    # IPOPT stopped after 3 iterations: the answer must be an error, never an optimum
+    monkeypatch.setattr(op, "_ipopt", lambda tol=1e-9: op.co.SolverOptions(tol=tol, max_iter=3))
+    code, out, err = run_in_process(
+        capsys, "optimize", "--model", "flexible", "--preset", "driver", "--modes", "1", "--no-baseline", "--json"
+    )
+    assert code == 2 and out == "" and err.count("\n") == 1
+    assert "IPOPT converged from none of the starts (NW: Maximum_Iterations_Exceeded)" in err
