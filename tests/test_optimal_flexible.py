@@ -16,15 +16,22 @@ from golfswing.api import resolve_params
 from golfswing.errors import ParameterError
 
 T15 = 15.0
-#: a small first mesh keeps the test lean; the refinement still runs to the default 1e-5
+#: a small first mesh and a looser mesh tolerance keep the test lean (the command's default is 1e-5)
 FREE = 48
+MESH_TOLERANCE = 1e-3
 
 
 @pytest.fixture(scope="module")
 def driver_1_mode():
     from golfswing.analysis.optimize import optimize_swing
 
-    return optimize_swing(resolve_params(None, "driver"), wrist_torque_max_Nm=T15, n_modes=1, free_intervals=FREE)
+    return optimize_swing(
+        resolve_params(None, "driver"),
+        wrist_torque_max_Nm=T15,
+        n_modes=1,
+        free_intervals=FREE,
+        mesh_tolerance=MESH_TOLERANCE,
+    )
 
 
 def run_in_process(capsys, *args: str) -> tuple[int, str, str]:
@@ -94,7 +101,7 @@ def test_the_flexible_optimum_beats_the_flexible_grid_and_re_simulates_on_the_or
     # the modal amplitudes stay inside their bound (an optimum on it is refused)
     assert modal_peak(best.solve.solution, best.problem.model.n_dof) < 0.9 * best.problem.modal_bound
     meshes = best.solve.meshes
-    assert len(meshes) >= 2 and meshes[-1].relative_change < 1e-5
+    assert len(meshes) >= 2 and meshes[-1].relative_change < MESH_TOLERANCE
     assert meshes[-1].intervals > meshes[0].intervals
 
 
@@ -119,7 +126,7 @@ def test_objectives_the_flexible_model_does_not_solve_are_refused_before_any_sol
 @pytest.mark.cli("optimize --modes")
 def test_a_flexible_solve_that_does_not_converge_exits_2_in_one_line(capsys, monkeypatch):
     # IPOPT stopped after 3 iterations: the answer must be an error, never an optimum
-    monkeypatch.setattr(op, "_ipopt", lambda tol=1e-9: op.co.SolverOptions(tol=tol, max_iter=3))
+    monkeypatch.setattr(op, "_ipopt", lambda tol=1e-9, on_iteration=None: op.co.SolverOptions(tol=tol, max_iter=3))
     code, out, err = run_in_process(
         capsys, "optimize", "--model", "flexible", "--preset", "driver", "--modes", "1", "--no-baseline", "--json"
     )

@@ -138,6 +138,10 @@ class OptimalSwingProblem:
         """This problem with a given arc structure as a collocation problem (a model's problem may add to it)."""
         return transcribe(self, structure, degree)
 
+    def solver_options(self, on_iteration: Callable[[int, float], None] | None = None) -> co.SolverOptions:
+        """IPOPT's settings for this problem's solves (``on_iteration`` hears of each iteration)."""
+        return _ipopt(on_iteration=on_iteration)
+
 
 # -- the structure of a solution: which arcs, in which order ------------------------------------------------------
 
@@ -758,7 +762,7 @@ def solve_optimal_swing(
     reporter = _Reporter(progress)
     solver_time = 0.0
     base = default_structure(max(8, free_intervals // 3), free_intervals)
-    first_problem = co.Transcription(problem.transcribed(base), _ipopt(on_iteration=reporter.hook))
+    first_problem = co.Transcription(problem.transcribed(base), problem.solver_options(on_iteration=reporter.hook))
     records: list[StartRecord] = []
     best: co.OCPSolution | None = None
     first_total = sum(arc.intervals for arc in base)
@@ -801,7 +805,7 @@ def solve_optimal_swing(
             len(meshes) / (max_refinements + 1),
         )
         started = time.perf_counter()
-        attempt = co.solve(problem.transcribed(current), guess, _ipopt(on_iteration=reporter.hook))
+        attempt = co.solve(problem.transcribed(current), guess, problem.solver_options(on_iteration=reporter.hook))
         elapsed = time.perf_counter() - started
         solver_time += elapsed
         if not attempt.success:

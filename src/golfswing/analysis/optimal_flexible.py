@@ -38,7 +38,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
@@ -99,6 +99,15 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
         if self.model.stopper_angle is None:
             return -math.inf
         return float(self.model.initial_state()[0][WRIST])
+
+    def solver_options(self, on_iteration: Callable[[int, float], None] | None = None) -> co.SolverOptions:
+        """The rigid problem's settings without IPOPT's early stop at its "acceptable" level.
+
+        Measured: the structured driver problem (12 bang arcs) stopped there on its first mesh, which counts as
+        no answer; run on, IPOPT reaches its tolerance.
+        """
+        options = op._ipopt(on_iteration=on_iteration)
+        return dataclasses.replace(options, extra={**options.extra, "acceptable_iter": 0})
 
     @cached_property
     def symbolic(self) -> op.SymbolicSwing:
@@ -271,7 +280,9 @@ def optimize_flexible_swing(
     )
     if baseline:
         grid: GridBaseline | None = flexible_grid_baseline(model, shoulder, wrist_torque_max_Nm, criterion)
-        starts = {f"{a} grid optimum": s for a, s in grid._swings.items()}  # type: ignore[union-attr]
+        # NW and the best grid swing: each first solve of the flexible problem costs tens of seconds
+        swings = grid._swings  # type: ignore[union-attr]
+        starts = {"NW": swings["NW"], f"{grid.best_action} grid optimum": swings[grid.best_action]}
     else:
         grid = None
         try:
