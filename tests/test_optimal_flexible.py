@@ -1,37 +1,20 @@
-"""Optimal control of the flexible model (issue 11 item 5): the driver with one shaft mode, its optimum against the
-flexible grid, re-simulation on the ordinary flexible path, the shaft's constraints and the failure exits."""
+"""Optimal control of the flexible model (issue 11 item 5): the shaft's constraints in the transcription, the
+options refused for it, and a solve that does not converge exiting 2.  No test holds a flexible optimum: none
+re-simulates yet (docs/optimal-control.md, "The flexible model")."""
 
 from __future__ import annotations
 
-import json
 import math
 
-import numpy as np
 import pytest
 
 from golfswing import optimize
 from golfswing.analysis import optimal as op
-from golfswing.analysis.optimal_flexible import FlexibleSwingProblem, modal_peak, with_modes
+from golfswing.analysis.optimal_flexible import FlexibleSwingProblem, with_modes
 from golfswing.api import resolve_params
 from golfswing.errors import ParameterError
 
 T15 = 15.0
-#: a small first mesh and a looser mesh tolerance keep the test lean (the command's default is 1e-5)
-FREE = 48
-MESH_TOLERANCE = 1e-3
-
-
-@pytest.fixture(scope="module")
-def driver_1_mode():
-    from golfswing.analysis.optimize import optimize_swing
-
-    return optimize_swing(
-        resolve_params(None, "driver"),
-        wrist_torque_max_Nm=T15,
-        n_modes=1,
-        free_intervals=FREE,
-        mesh_tolerance=MESH_TOLERANCE,
-    )
 
 
 def run_in_process(capsys, *args: str) -> tuple[int, str, str]:
@@ -84,36 +67,6 @@ def test_with_modes_truncates_the_shaft_and_keeps_its_damping():
     one = with_modes(params, 1)
     assert one.shaft.n_modes == 1 and one.shaft.modal_damping_N_s_m == params.shaft.modal_damping_N_s_m[:1]
     assert with_modes(params, None) is params
-
-
-@pytest.mark.slow
-def test_the_flexible_optimum_beats_the_flexible_grid_and_re_simulates_on_the_ordinary_path(driver_1_mode):
-    best = driver_1_mode
-    grid = best.baseline
-    assert best.problem.model.n_modes == 1
-    # every NW, PW, AW and PAW swing of the flexible grid is feasible, so none may be faster
-    assert best.head_speed >= grid.best_head_speed_m_s - 1e-9
-    assert set(grid.head_speeds_m_s) >= {"NW", "AW"}
-    v = best.verification
-    assert v.agrees and abs(v.relative_difference) <= 1e-4
-    assert v.swing.model.n_modes == 1  # the same model on the ordinary path
-    assert max(v.violations.values()) < 1e-6
-    # the modal amplitudes stay inside their bound (an optimum on it is refused)
-    assert modal_peak(best.solve.solution, best.problem.model.n_dof) < 0.9 * best.problem.modal_bound
-    meshes = best.solve.meshes
-    assert len(meshes) >= 2 and meshes[-1].relative_change < MESH_TOLERANCE
-    assert meshes[-1].intervals > meshes[0].intervals
-
-
-@pytest.mark.slow
-def test_the_flexible_json_carries_the_rigid_keys(driver_1_mode):
-    d = json.loads(json.dumps(driver_1_mode.to_dict()))
-    for key in ("head_speed_m_s", "impact_time_s", "ball_position_m"):
-        assert np.isfinite(d["optimum"][key])
-    assert d["verification"]["resimulated_head_speed_m_s"] == pytest.approx(d["optimum"]["head_speed_m_s"], rel=1e-4)
-    assert d["baseline"]["best_grid_action"] in ("NW", "PW", "AW", "PAW")
-    assert d["mesh"]["intervals"] > 0 and d["solver"]["status"] == "Solve_Succeeded"
-    assert {"start_arm_angle_deg", "end_arm_angle_deg", "wrist", "wrist_torque_Nm"} <= set(d["phases"][0])
 
 
 def test_objectives_the_flexible_model_does_not_solve_are_refused_before_any_solve():
