@@ -13,18 +13,9 @@ from golfswing.analysis import optimal as op
 from golfswing.analysis.optimal_flexible import FlexibleSwingProblem, with_modes
 from golfswing.api import resolve_params
 from golfswing.errors import ParameterError
+from test_optimal import run_in_process  # the in-process CLI runner (the monkeypatched solver stays in effect)
 
 T15 = 15.0
-
-
-def run_in_process(capsys, *args: str) -> tuple[int, str, str]:
-    from golfswing.cli.main import main
-
-    capsys.readouterr()
-    with pytest.raises(SystemExit) as stop:
-        main([str(a) for a in args])
-    out = capsys.readouterr()
-    return int(stop.value.code or 0), out.out, out.err
 
 
 def _problem(preset: str, criterion: str = "maximum") -> FlexibleSwingProblem:

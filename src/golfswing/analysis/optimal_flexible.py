@@ -254,6 +254,7 @@ def optimize_flexible_swing(
     n_modes: int | None = None,
     free_intervals: int = FREE_INTERVALS,
     modal_bound_m: float | None = None,
+    progress: Any = None,
 ) -> OptimalSwingResult:
     """Solve, refine and verify the optimal flexible swing (the steps of :func:`golfswing.analysis.optimize`).
 
@@ -289,7 +290,9 @@ def optimize_flexible_swing(
             starts = {"NW": simulate_swing(model, NaturalRelease(), shoulder, criterion)}
         except SwingError as exc:
             raise OptimizationError(f"no start: the flexible NW swing does not reach impact ({exc})") from None
-    solve = op.solve_optimal_swing(problem, starts, free_intervals=free_intervals, mesh_tolerance=mesh_tolerance)
+    solve = op.solve_optimal_swing(
+        problem, starts, free_intervals=free_intervals, mesh_tolerance=mesh_tolerance, progress=progress
+    )
     peak = modal_peak(solve.solution, model.n_dof)
     if peak >= (1.0 - MODAL_BOUND_ACTIVE) * problem.modal_bound:
         raise OptimizationError(

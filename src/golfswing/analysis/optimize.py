@@ -155,6 +155,7 @@ def optimize_swing(
             baseline=baseline,
             n_modes=n_modes,
             free_intervals=free_intervals or FREE_INTERVALS,
+            progress=progress,
         )
     if n_modes is not None:
         raise ParameterError(f"--modes {n_modes}: only for the flexible model, not the {params.model!r} one")
