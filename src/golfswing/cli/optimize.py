@@ -16,7 +16,7 @@ from golfswing.errors import ParameterError
     "--model",
     type=click.Choice(["rigid", "flexible"]),
     default=None,
-    help="Model family: refuse parameters of another one (flexible: head speed under the wrist bound).",
+    help="Model family: refuse parameters of another one (flexible: head speed only; no optimum verifies yet).",
 )
 @click.option(
     "--modes",
