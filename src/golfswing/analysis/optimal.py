@@ -134,6 +134,14 @@ class OptimalSwingProblem:
         """The wrist may not cock past its initial angle (rad)."""
         return float(self.model.initial_state()[0][WRIST])
 
+    def transcribed(self, structure: Sequence[Arc], degree: int = 3) -> co.Problem:
+        """This problem with a given arc structure as a collocation problem (a model's problem may add to it)."""
+        return transcribe(self, structure, degree)
+
+    def solver_options(self, on_iteration: Callable[[int, float], None] | None = None) -> co.SolverOptions:
+        """IPOPT's settings for this problem's solves (``on_iteration`` hears of each iteration)."""
+        return _ipopt(on_iteration=on_iteration)
+
 
 # -- the structure of a solution: which arcs, in which order ------------------------------------------------------
 
@@ -754,7 +762,7 @@ def solve_optimal_swing(
     reporter = _Reporter(progress)
     solver_time = 0.0
     base = default_structure(max(8, free_intervals // 3), free_intervals)
-    first_problem = co.Transcription(transcribe(problem, base), _ipopt(on_iteration=reporter.hook))
+    first_problem = co.Transcription(problem.transcribed(base), problem.solver_options(on_iteration=reporter.hook))
     records: list[StartRecord] = []
     best: co.OCPSolution | None = None
     first_total = sum(arc.intervals for arc in base)
@@ -797,7 +805,7 @@ def solve_optimal_swing(
             len(meshes) / (max_refinements + 1),
         )
         started = time.perf_counter()
-        attempt = co.solve(transcribe(problem, current), guess, _ipopt(on_iteration=reporter.hook))
+        attempt = co.solve(problem.transcribed(current), guess, problem.solver_options(on_iteration=reporter.hook))
         elapsed = time.perf_counter() - started
         solver_time += elapsed
         if not attempt.success:
