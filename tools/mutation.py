@@ -12,6 +12,7 @@ Usage (from the repository root, with the ``mutation`` extra installed)::
 
     python tools/mutation.py list                      # the modules and their test selections
     python tools/mutation.py run controller            # run (or continue) one module's mutants
+    python tools/mutation.py run profiles --exclude tests/test_profiles.py  # the score before a new test file
     python tools/mutation.py run controller --survivors  # rerun the survivors only (after new tests)
     python tools/mutation.py report [NAME ...]         # per module: total, run, killed, survived, equivalent, score
 """
@@ -40,21 +41,21 @@ MODULES: dict[str, tuple[str, list[str]]] = {
     ),
     "profiles": (
         "src/golfswing/actuation/profiles.py",
-        ["tests/test_profiles.py", "tests/test_python_api.py", "tests/test_phase_plan.py", "tests/test_errors.py"],
+        ["tests/test_profiles.py", "tests/test_python_api.py", "tests/test_phase_plan.py"],
     ),
     "schema": (
         "src/golfswing/params/schema.py",
-        ["tests/test_params_schema.py", "tests/test_presets.py", "tests/test_strict_inputs.py"],
+        ["tests/test_params_schema.py", "tests/test_presets.py"],
     ),
 }
 
 _IGNORED = shutil.ignore_patterns(".venv", ".git", "mutants", "mutation-runs", "__pycache__", "*.pyc", ".hypothesis")
 
 
-def _scratch(name: str) -> Path:
+def _scratch(name: str, exclude: list[str]) -> Path:
     """The module's copy of the checkout, with ``[tool.mutmut]`` narrowed; tests and docs copied afresh."""
     module, tests = MODULES[name]
-    tests = [test for test in tests if (ROOT / test).exists()]
+    tests = [test for test in tests if (ROOT / test).exists() and test not in exclude]
     work = RUNS / name
     if not work.exists():
         shutil.copytree(ROOT, work, ignore=_IGNORED)
@@ -94,8 +95,8 @@ def _equivalent(name: str) -> dict[str, str]:
     return {key: why for key, why in data.get(name, {}).items()}
 
 
-def run(name: str, survivors: bool, children: int) -> None:
-    work = _scratch(name)
+def run(name: str, survivors: bool, children: int, exclude: list[str]) -> None:
+    work = _scratch(name, exclude)
     names: list[str] = []
     if survivors:
         names = [key for key, status in _statuses(name).items() if status in ("survived", "no tests")]
@@ -148,6 +149,9 @@ def main() -> None:
     run_parser.add_argument("name", choices=list(MODULES))
     run_parser.add_argument("--survivors", action="store_true", help="rerun the survivors only")
     run_parser.add_argument("--children", type=int, default=2, help="parallel mutants (default 2)")
+    run_parser.add_argument(
+        "--exclude", action="append", default=[], metavar="TEST", help="leave a test file out (the score before it)"
+    )
     report_parser = sub.add_parser("report")
     report_parser.add_argument("names", nargs="*", help="modules (default: all)")
     args = parser.parse_args()
@@ -155,7 +159,7 @@ def main() -> None:
         for name, (module, tests) in MODULES.items():
             print(f"{name:<12}{module}\n{'':<12}{' '.join(tests)}")
     elif args.command == "run":
-        run(args.name, args.survivors, args.children)
+        run(args.name, args.survivors, args.children, args.exclude)
     else:
         report(args.names)
 
