@@ -26,25 +26,40 @@ from golfswing.params.schema import (
 )
 
 
-@dataclass(frozen=True)
-class Probe:
-    """One field of every kind the schema declares."""
+def _declare_probe() -> type:
+    """The section, declared when a test runs (the declarations are what is tested)."""
 
-    length_m: float = quantity("a length", plausible=(0.1, 2.0), note="probe")
-    offset_m: float = quantity("an offset", bound="nonnegative", default=0.0)
-    angle_deg: float = quantity("an angle", bound="any", default=-5.0, plausible=(-90.0, 90.0))
-    locked: bool = flag("a flag", default=True)
-    label: str = text("a label", default="probe")
-    torque: str = torque_spec("a torque", default="110")
-    criterion: str = choice("a criterion", ("maximum", "vertical"), default="maximum")
-    modes: int = integer("a count", minimum=2, default=3)
-    times_s: tuple[float, ...] = numbers("some times", default=(0.1,), plausible=(0.0, 1.0))
-    ratios: tuple[float, ...] = numbers("some ratios", bound="positive", default=())
+    @dataclass(frozen=True)
+    class Probe:
+        """One field of every kind the schema declares."""
 
-    def __post_init__(self) -> None:
-        validate_section(self, "probe")
-        if self.offset_m > self.length_m:
-            raise ParameterError(f"[probe] offset_m: must not exceed length_m = {self.length_m!r} m")
+        length_m: float = quantity("a length", plausible=(0.1, 2.0), note="probe")
+        offset_m: float = quantity("an offset", bound="nonnegative", default=0.0)
+        angle_deg: float = quantity("an angle", bound="any", default=-5.0, plausible=(-90.0, 90.0))
+        locked: bool = flag("a flag", default=True)
+        label: str = text("a label", default="probe")
+        torque: str = torque_spec("a torque", default="110")
+        criterion: str = choice("a criterion", ("maximum", "vertical"), default="maximum")
+        modes: int = integer("a count", minimum=2, default=3)
+        times_s: tuple[float, ...] = numbers("some times", default=(0.1,), plausible=(0.0, 1.0))
+        ratios: tuple[float, ...] = numbers("some ratios", bound="positive", default=())
+
+        def __post_init__(self) -> None:
+            validate_section(self, "probe")
+            if self.offset_m > self.length_m:
+                raise ParameterError(f"[probe] offset_m: must not exceed length_m = {self.length_m!r} m")
+
+    return Probe
+
+
+Probe: type = _declare_probe()
+
+
+@pytest.fixture(autouse=True)
+def _declared_in_each_test():
+    """Each test declares the section afresh, so that the declaring functions run inside it."""
+    global Probe
+    Probe = _declare_probe()
 
 
 def _refusal(data: object, source: str | None = "p.toml", section: str = "probe") -> str:

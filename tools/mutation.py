@@ -34,18 +34,26 @@ RUNS = ROOT / "mutation-runs"
 EQUIVALENT_FILE = ROOT / "tests" / "data" / "mutation_equivalent.toml"
 
 # module to mutate -> the tests that exercise it (fast: a module's mutants run in minutes)
-MODULES: dict[str, tuple[str, list[str]]] = {
+MODULES: dict[str, tuple[tuple[str, ...], list[str]]] = {
     "controller": (
-        "src/golfswing/robot/controller.py",
+        ("src/golfswing/robot/controller.py",),
         ["tests/test_robot_controller.py", "tests/test_robot_faults.py", "tests/test_robot_controller_strength.py"],
     ),
     "profiles": (
-        "src/golfswing/actuation/profiles.py",
+        ("src/golfswing/actuation/profiles.py",),
         ["tests/test_profiles.py", "tests/test_python_api.py", "tests/test_phase_plan.py"],
     ),
     "schema": (
-        "src/golfswing/params/schema.py",
+        ("src/golfswing/params/schema.py",),
         ["tests/test_params_schema.py", "tests/test_presets.py"],
+    ),
+    "models": (
+        ("src/golfswing/models/base.py", "src/golfswing/models/rigid.py"),
+        ["tests/test_models_base.py", "tests/test_rigid_invariants.py"],
+    ),
+    "criteria": (
+        ("src/golfswing/analysis/criteria.py", "src/golfswing/analysis/energy.py"),
+        ["tests/test_criteria_energy.py", "tests/test_rigid_reference.py"],
     ),
 }
 
@@ -54,7 +62,7 @@ _IGNORED = shutil.ignore_patterns(".venv", ".git", "mutants", "mutation-runs", "
 
 def _scratch(name: str, exclude: list[str]) -> Path:
     """The module's copy of the checkout, with ``[tool.mutmut]`` narrowed; tests and docs copied afresh."""
-    module, tests = MODULES[name]
+    modules, tests = MODULES[name]
     tests = [test for test in tests if (ROOT / test).exists() and test not in exclude]
     work = RUNS / name
     if not work.exists():
@@ -62,10 +70,11 @@ def _scratch(name: str, exclude: list[str]) -> Path:
     else:  # the tests may have grown since the last run; the source must not have changed (delete the run then)
         for folder in ("tests", "docs", "examples"):
             shutil.copytree(ROOT / folder, work / folder, ignore=_IGNORED, dirs_exist_ok=True)
-        if (ROOT / module).read_bytes() != (work / module).read_bytes():
-            sys.exit(f"{module} changed since mutation-runs/{name} was made: delete that folder and run again")
+        for module in modules:
+            if (ROOT / module).read_bytes() != (work / module).read_bytes():
+                sys.exit(f"{module} changed since mutation-runs/{name} was made: delete that folder and run again")
     text = (ROOT / "pyproject.toml").read_text(encoding="utf-8")
-    text = re.sub(r"(?ms)^only_mutate = \[.*?^\]", f"only_mutate = [{json.dumps(module)}]", text)
+    text = re.sub(r"(?ms)^only_mutate = \[.*?^\]", f"only_mutate = {json.dumps(list(modules))}", text)
     text = re.sub(
         r"(?m)^pytest_add_cli_args = .*$", 'pytest_add_cli_args = ["-p", "no:cacheprovider", "-m", "not slow"]', text
     )
@@ -80,14 +89,15 @@ def _scratch(name: str, exclude: list[str]) -> Path:
 
 def _statuses(name: str) -> dict[str, str]:
     """mutant name -> mutmut's verdict (killed, survived, no tests, timeout, ...) of the module's run."""
-    module, _ = MODULES[name]
-    meta = RUNS / name / "mutants" / (module + ".meta")
-    if not meta.exists():
-        return {}
-    codes = json.loads(meta.read_text(encoding="utf-8"))["exit_code_by_key"]
     from mutmut.stats import status_by_exit_code
 
-    return {key: status_by_exit_code[code] for key, code in codes.items()}
+    statuses: dict[str, str] = {}
+    for module in MODULES[name][0]:
+        meta = RUNS / name / "mutants" / (module + ".meta")
+        if meta.exists():
+            codes = json.loads(meta.read_text(encoding="utf-8"))["exit_code_by_key"]
+            statuses.update({key: status_by_exit_code[code] for key, code in codes.items()})
+    return statuses
 
 
 def _equivalent(name: str) -> dict[str, str]:
@@ -127,9 +137,13 @@ def report(names: list[str]) -> None:
         nonequivalent = len(ran) - len(equiv)
         score = f"{100 * killed / nonequivalent:.1f} %" if nonequivalent else "-"
         print(f"{name:<12}{len(statuses):>7}{len(ran):>6}{killed:>8}{len(survived):>10}{len(equiv):>8}{score:>9}")
+        by_function: dict[str, list[str]] = {}
         for key in survived:
             if key not in equivalent:
-                print(f"    survived, not listed as equivalent: {key}")
+                function, _, number = key.rpartition("__mutmut_")
+                by_function.setdefault(function, []).append(number)
+        for function, numbers in by_function.items():
+            print(f"    survived, not equivalent: {function} {', '.join(numbers)}")
         for key in sorted(set(equivalent) & {k for k, s in ran.items() if s in ("killed", "timeout")}):
             print(f"    listed as equivalent but {ran[key]}: {key}")
         odd = sorted({status for status in ran.values()} - {"killed", "timeout", "survived", "no tests"})
@@ -156,8 +170,8 @@ def main() -> None:
     report_parser.add_argument("names", nargs="*", help="modules (default: all)")
     args = parser.parse_args()
     if args.command == "list":
-        for name, (module, tests) in MODULES.items():
-            print(f"{name:<12}{module}\n{'':<12}{' '.join(tests)}")
+        for name, (modules, tests) in MODULES.items():
+            print(f"{name:<12}{' '.join(modules)}\n{'':<12}{' '.join(tests)}")
     elif args.command == "run":
         run(args.name, args.survivors, args.children, args.exclude)
     else:
