@@ -204,3 +204,62 @@ def test_the_jump_check_starts_with_the_third_sample():
     assert not controller.step(free(1e-3)).brake
     assert controller.step(free(2e-3, ALPHA0 + 0.05)).brake  # 0.05 rad in one period from rest: a spike
     assert controller.stop_reason.startswith("sensor fault: resolver jump: the reading moved +0.0500 rad")
+
+
+# -- the jump checks' gates and the stopper's exemption (survivors of the later controller mutants) --------
+
+
+def _steps(readings: list[tuple[float, float]], cfg: ImpedanceConfig | None = None) -> ImpedanceController:
+    controller = ImpedanceController(cfg or config())
+    for n, (alpha, beta) in enumerate(readings):
+        controller.step(Measurement(n * 1e-3, alpha, beta, force_tx_N=0.0, force_ty_N=0.0, stopper_force_N=0.0))
+    return controller
+
+
+def _arm_gate(cfg: ImpedanceConfig) -> float:
+    return cfg.arm_acceleration_limit_rad_s2 * cfg.period_s**2 + 6.0 * math.sqrt(6.0) * cfg.resolver_std_rad
+
+
+def test_a_jump_exactly_at_the_gate_is_accepted_and_one_float_more_is_not():
+    # a resolver noise whose gate is a whole number of 2**-50 rad, so that readings near 1.75 rad (exact in
+    # binary) can jump by exactly the gate, with the unwrapping (which adds and takes pi) exact too
+    base = config()
+    limit = base.arm_acceleration_limit_rad_s2 * base.period_s**2
+    std = base.resolver_std_rad
+    while not ((limit + 6.0 * math.sqrt(6.0) * std) * 2.0**50).is_integer():
+        std = math.nextafter(std, math.inf)
+    cfg = config(resolver_std_rad=std)
+    gate = _arm_gate(cfg)
+    assert (gate * 2.0**50).is_integer()
+    assert not _steps([(1.75, BETA0)] * 2 + [(1.75 + gate, BETA0)], cfg).stopped
+    beyond = _steps([(1.75, BETA0)] * 2 + [(1.75 + gate + 2.0**-50, BETA0)], cfg)
+    assert beyond.stop_reason.startswith("sensor fault: resolver jump:")
+
+    # the wrist from 0 rad (far from the stopper): its jump is the reading itself
+    cfg = config()
+    wrist_gate = cfg.wrist_acceleration_limit_rad_s2 * cfg.period_s**2 + 3.0 * cfg.encoder_resolution_rad
+    assert not _steps([(ALPHA0, 0.0)] * 2 + [(ALPHA0, wrist_gate)]).stopped
+    beyond = _steps([(ALPHA0, 0.0)] * 2 + [(ALPHA0, math.nextafter(wrist_gate, math.inf))])
+    assert beyond.stop_reason.startswith("sensor fault: encoder jump:")
+    # the wrist's gate holds three encoder counts of quantization: three and a half are refused
+    counts = _steps([(ALPHA0, 0.0)] * 2 + [(ALPHA0, 1.5e-3 + 3.5 * cfg.encoder_resolution_rad)])
+    assert counts.stop_reason.startswith("sensor fault: encoder jump: the reading moved +0.0039 rad")
+
+
+def test_a_club_stopping_dead_on_the_stopper_is_a_catch_not_a_stuck_encoder():
+    cfg = config(stopper_tolerance_rad=2.0**-6)  # 0.9 deg, exact in binary: the edge below is exact
+    stopper = cfg.stopper_angle_rad
+
+    def stop_at(beta: float) -> ImpedanceController:
+        """20 rad/s onto ``beta``, then at rest there: a change of motion of 0.02 rad in one period."""
+        return _steps([(ALPHA0, beta + 0.04), (ALPHA0, beta + 0.02), (ALPHA0, beta), (ALPHA0, beta)], cfg)
+
+    assert not stop_at(stopper).stopped
+    # one stopper tolerance away it is still a catch (the tolerance is inclusive) ...
+    assert abs((stopper + 2.0**-6) - stopper) == 2.0**-6
+    assert not stop_at(stopper + 2.0**-6).stopped
+    # ... farther out the encoder is taken for stuck, and the message names the club's rate
+    assert stop_at(stopper + 2.0**-5).stop_reason == (
+        "sensor fault: encoder stuck: the reading did not change although the club was turning at -20.00 rad/s "
+        "(cross-check with the last period's motion)"
+    )
