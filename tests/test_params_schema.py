@@ -209,3 +209,22 @@ def test_declarations_carry_their_metadata():
     assert Count(1).n == 1  # the default minimum is 1
     with pytest.raises(ParameterError, match=r"^\[count\] n: expected a whole number of at least 1, got 0$"):
         Count(0)
+
+
+def test_notes_default_to_empty_and_a_section_checked_without_a_name():
+    fields = {f.name: f for f in dataclasses.fields(Probe)}
+    assert fields["angle_deg"].metadata["plausible"].note == "" and fields["times_s"].metadata["plausible"].note == ""
+    assert numbers("n", plausible=(0.0, 1.0), note="a source").metadata["plausible"].note == "a source"
+
+    @dataclass(frozen=True)
+    class Bare:
+        length_m: float = quantity("a length", plausible=(0.1, 2.0))
+
+        def __post_init__(self) -> None:
+            validate_section(self)
+
+    with pytest.raises(ParameterError) as caught:
+        Bare(-1.0)
+    assert str(caught.value) == "length_m: must be positive, got -1.0"
+    # a file name without a section: the colon after it is the message's
+    assert _refusal([], source="X", section="") == "X: expected a table of values, got []"
