@@ -143,6 +143,7 @@ def test_specs_and_their_messages():
         "table:0=1,x=2": "shoulder torque 'table:0=1,x=2': knot time 'x' is not a number",
         "table:0=1,1=y": "shoulder torque 'table:0=1,1=y': knot torque 'y' is not a number",
         "table:0=1,1=inf": "shoulder torque 'table:0=1,1=inf': knot torque must be finite",
+        "table:0=1=2,1=1": "shoulder torque 'table:0=1=2,1=1': knot torque '1=2' is not a number",
         "ramp:110": "shoulder torque 'ramp:110': expected ramp:PEAK_Nm:RISE_s",
         "ramp:abc:0.1": "shoulder torque 'ramp:abc:0.1': peak 'abc' is not a number",
         "ramp:110:nan": "shoulder torque 'ramp:110:nan': rise time must be finite",
@@ -172,7 +173,10 @@ def test_csv_tables(tmp_path):
     (default,) = read_torque_csv(str(path), ("time_s", "wrist_Nm"))
     assert default.hold is False and default.torques_Nm == (1.0, 2.0, 3.0)
     (plain,) = parse_torque_csv("time_s,torque_Nm\n0,1\n1,2\n", "dir/up.csv")
-    assert plain.source == "up.csv:torque_Nm" and plain(0.5) == 1.5
+    assert plain.source == "up.csv:torque_Nm" and plain(0.5) == 1.5 and plain.hold is False
+    # text with the byte-order mark (an upload's) reads as without it
+    (marked,) = parse_torque_csv("\ufefftime_s,torque_Nm\n0,1\n1,2\n", "up.csv", hold=True)
+    assert marked.torques_Nm == (1.0, 2.0) and marked.hold is True
 
     assert _message(read_torque_csv, 3) == "torque table: expected a path, got 3"
     assert _message(read_torque_csv, tmp_path / "none.csv") == (
@@ -195,6 +199,9 @@ def test_csv_tables(tmp_path):
     assert refusal("time_s,torque_Nm\n0,1\n") == "t.csv: needs at least two rows of data"
     assert refusal("time_s,torque_Nm\n0,1\n1,inf\n") == "t.csv: times and torques must be finite numbers"
     assert refusal('time_s,torque_Nm\n"0,1\n', ("time_s",)).startswith("t.csv:")
+    assert refusal("time_s,torque_Nm\n0," + "1" * 200_000 + "\n") == (
+        "t.csv: not a readable CSV file (field larger than field limit (131072))"
+    )
 
 
 def test_as_torque_profile_accepts_profiles_specs_and_numbers_only():

@@ -88,15 +88,25 @@ def _scratch(name: str, exclude: list[str]) -> Path:
 
 
 def _statuses(name: str) -> dict[str, str]:
-    """mutant name -> mutmut's verdict (killed, survived, no tests, timeout, ...) of the module's run."""
+    """mutant name -> its latest verdict (killed, survived, no tests, timeout, not checked, ...) in this folder.
+
+    mutmut forgets the verdicts of the mutants whose tests changed when it reruns only the survivors; the
+    verdicts are therefore also kept in ``results.json``, and a mutant not checked in the last run keeps its
+    last verdict there.
+    """
     from mutmut.stats import status_by_exit_code
 
-    statuses: dict[str, str] = {}
+    record = RUNS / name / "results.json"
+    statuses: dict[str, str] = json.loads(record.read_text(encoding="utf-8")) if record.exists() else {}
     for module in MODULES[name][0]:
         meta = RUNS / name / "mutants" / (module + ".meta")
         if meta.exists():
-            codes = json.loads(meta.read_text(encoding="utf-8"))["exit_code_by_key"]
-            statuses.update({key: status_by_exit_code[code] for key, code in codes.items()})
+            for key, code in json.loads(meta.read_text(encoding="utf-8"))["exit_code_by_key"].items():
+                status = status_by_exit_code[code]
+                if status != "not checked" or key not in statuses:
+                    statuses[key] = status
+    if (RUNS / name).exists():
+        record.write_text(json.dumps(statuses, indent=0, ensure_ascii=False), encoding="utf-8")
     return statuses
 
 
@@ -108,6 +118,7 @@ def _equivalent(name: str) -> dict[str, str]:
 def run(name: str, survivors: bool, children: int, exclude: list[str]) -> None:
     work = _scratch(name, exclude)
     names: list[str] = []
+    _statuses(name)  # keep the verdicts so far
     if survivors:
         names = [key for key, status in _statuses(name).items() if status in ("survived", "no tests")]
         if not names:
