@@ -103,6 +103,10 @@ def test_table_refusals_name_the_table():
     assert _message(PiecewiseLinear, (0.0, 61.0), (1.0, 2.0), source="t", error=ParameterError) == (
         "t: time_s: 61 s is outside the plausible range -60..60 s (check the value and its unit)"
     )
+    # a ragged list is not a table: refused by name, not by numpy
+    assert _message(PiecewiseLinear, [[0.0, 0.1], [0.2]], [0.0, 1.0, 2.0]) == (
+        "PiecewiseLinear times_s: expected a list of numbers, got [[0.0, 0.1], [0.2]]"
+    )
     # the bounds themselves are plausible
     PiecewiseLinear((-60.0, 60.0), (-1000.0, 1000.0))
 
