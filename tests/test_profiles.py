@@ -50,6 +50,10 @@ def test_trapezoid_values_corners_and_refusals():
     expected = (0.0, 0.0, 5.0, 10.0, 10.0, 10.0, 5.0, 0.0, 0.0)
     assert [trapezoid(t) for t in times] == pytest.approx(expected, abs=1e-12)
     assert trapezoid.breakpoints == pytest.approx((0.1, 0.3, 0.5), abs=1e-15)
+    # at the corners of its top the torque is the peak exactly, not the ramps' rounding of it (110 * 0.148 /
+    # 0.148 is not 110 in binary): the integrator restarts at the corners and evaluates them first
+    corners = Trapezoid(110.0, 0.148, 0.05, 0.346)
+    assert corners(0.148) == 110.0 and corners(0.148 + 0.05) == 110.0
     assert Trapezoid(10.0, 0.1, 0.0, 0.5).breakpoints == (0.1, 0.5)  # no hold: one corner, listed once
     assert trapezoid.describe() == {"kind": "trapezoid", "peak_Nm": 10.0, "rise_s": 0.1, "hold_s": 0.2, "end_s": 0.5}
     # a negative peak falls the same way
@@ -122,7 +126,7 @@ def test_function_profile_checks_its_breakpoints_and_values():
     assert FunctionProfile(lambda t: 1.0).describe() == {"kind": "function", "name": "function"}
 
     refusal = "torque function 'f': breakpoints must be finite times in s"
-    for bad in ((math.nan,), (math.inf,), ("0.1",), 0.1):
+    for bad in ((math.nan,), (math.inf,), ("0.1",), 0.1, [[0.1], 0.2]):
         assert _message(FunctionProfile, lambda t: 1.0, breakpoints=bad, name="f") == refusal
     assert _message(FunctionProfile, lambda t: 1.0, breakpoints=(61.0,), name="f", error=ParameterError) == (
         "FunctionProfile f breakpoints: 61 s is outside the plausible range 0..60 s (check the value and its unit)"
