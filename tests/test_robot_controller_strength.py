@@ -263,3 +263,25 @@ def test_a_club_stopping_dead_on_the_stopper_is_a_catch_not_a_stuck_encoder():
         "sensor fault: encoder stuck: the reading did not change although the club was turning at -20.00 rad/s "
         "(cross-check with the last period's motion)"
     )
+
+
+@pytest.mark.parametrize(
+    ("field", "label"),
+    [
+        ("force_tx_N", "6-axis force sensor TX"),
+        ("force_ty_N", "6-axis force sensor TY"),
+        ("stopper_force_N", "1-axis force sensor F_n"),
+    ],
+)
+def test_a_force_may_change_by_the_rate_limit_plus_the_step_allowance_in_one_period(field, label):
+    # 50 kN/s over 1 ms plus 5 N: 55 N; the club rests on the stopper, so its contact force is no disagreement
+    def after_change(newtons: float) -> ImpedanceController:
+        controller = ImpedanceController(config())
+        controller.step(free(0.0))
+        controller.step(dataclasses.replace(free(1e-3), **{field: newtons}))
+        return controller
+
+    assert not after_change(50.0).stopped
+    assert after_change(56.0).stop_reason == (
+        f"sensor fault: {label} spike: changed by +56.0 N in one period (a healthy swing stays within 55 N)"
+    )
