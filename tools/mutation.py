@@ -49,7 +49,12 @@ MODULES: dict[str, tuple[tuple[str, ...], list[str]]] = {
     ),
     "models": (
         ("src/golfswing/models/base.py", "src/golfswing/models/rigid.py"),
-        ["tests/test_models_base.py", "tests/test_rigid_invariants.py"],
+        [
+            "tests/test_models_base.py",
+            "tests/test_rigid_invariants.py",
+            "tests/test_model_contract.py::test_stopper_impulse_conserves_momentum_and_dissipates[rigid]",
+            "tests/test_model_contract.py::test_stopper_impulse_conserves_momentum_and_dissipates[triple]",
+        ],
     ),
     "criteria": (
         ("src/golfswing/analysis/criteria.py", "src/golfswing/analysis/energy.py"),
@@ -63,7 +68,7 @@ _IGNORED = shutil.ignore_patterns(".venv", ".git", "mutants", "mutation-runs", "
 def _scratch(name: str, exclude: list[str]) -> Path:
     """The module's copy of the checkout, with ``[tool.mutmut]`` narrowed; tests and docs copied afresh."""
     modules, tests = MODULES[name]
-    tests = [test for test in tests if (ROOT / test).exists() and test not in exclude]
+    tests = [test for test in tests if (ROOT / test.split("::")[0]).exists() and test not in exclude]
     work = RUNS / name
     if not work.exists():
         shutil.copytree(ROOT, work, ignore=_IGNORED)
