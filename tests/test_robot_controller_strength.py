@@ -275,13 +275,17 @@ def test_a_club_stopping_dead_on_the_stopper_is_a_catch_not_a_stuck_encoder():
 )
 def test_a_force_may_change_by_the_rate_limit_plus_the_step_allowance_in_one_period(field, label):
     # 50 kN/s over 1 ms plus 5 N: 55 N; the club rests on the stopper, so its contact force is no disagreement
+    cfg = config()
+    assert cfg.force_rate_limit_N_s * cfg.period_s + cfg.force_step_allowance_N == 55.0
+
     def after_change(newtons: float) -> ImpedanceController:
-        controller = ImpedanceController(config())
-        controller.step(free(0.0))
-        controller.step(dataclasses.replace(free(1e-3), **{field: newtons}))
+        controller = ImpedanceController(cfg)
+        controller.step(dataclasses.replace(free(0.0), **{field: 10.0}))
+        controller.step(dataclasses.replace(free(1e-3), **{field: 10.0 + newtons}))
         return controller
 
     assert not after_change(50.0).stopped
+    assert not after_change(55.0).stopped  # the gate itself is allowed
     assert after_change(56.0).stop_reason == (
         f"sensor fault: {label} spike: changed by +56.0 N in one period (a healthy swing stays within 55 N)"
     )
