@@ -152,3 +152,54 @@ def test_state_derivative_and_impact_extras(rigid, triple):
     kinetic = triple.kinetic_energies(q3, qd3)
     assert extras == {"bodies": {f"{body}_kinetic_J": value for body, value in kinetic.items()}}
     assert set(extras["bodies"]) == {"torso_kinetic_J", "arm_kinetic_J", "club_kinetic_J"}
+
+
+def test_extra_generalized_forces_enter_the_solve(rigid):
+    q, qd = STATE
+    free, _ = rigid.constrained_accelerations(q, qd, [40.0, 3.0], [False, False])
+    pushed, _ = rigid.constrained_accelerations(q, qd, [40.0, 3.0], [False, False], extra=[5.0, -2.0])
+    # Newton: the extra force is the mass matrix times the extra acceleration
+    assert np.allclose(rigid.mass_matrix(q) @ (pushed - free), [5.0, -2.0], rtol=1e-10)
+
+
+def test_a_model_family_registers_itself_once(rigid):
+    from golfswing.models import base
+
+    family = types.SimpleNamespace(model="probe-family")
+
+    class Probe(SwingModel):
+        name = "probe"
+        params_type = family
+
+    try:
+        assert base._REGISTRY["probe-family"] is Probe
+        registered = dict(base._REGISTRY)
+
+        class Variant(type(rigid)):  # inherits params_type: the family keeps its own model
+            pass
+
+        assert registered == base._REGISTRY and base._REGISTRY["rigid"] is type(rigid)
+    finally:
+        del base._REGISTRY["probe-family"]
+
+
+def test_a_model_without_club_momentum_says_so(rigid):
+    no_momentum = types.SimpleNamespace(**{k: getattr(rigid.equations, k) for k in dir(rigid.equations)})
+    no_momentum.HAS_WRIST_FORCE = False
+    q, qd = STATE
+    with pytest.raises(NotImplementedError, match=r"^fake: the derivation gives no club momentum$"):
+        _fake(no_momentum, rigid.p).wrist_force(q, qd, np.zeros(2))
+
+
+def test_the_flexible_shafts_damping_dissipates_twice_rayleighs_function():
+    flexible = build_model(load_preset(default_preset("flexible")))
+    q, _ = flexible.initial_state()
+    qd = np.random.default_rng(1).uniform(-3.0, 3.0, flexible.n_dof)
+    power = flexible.dissipation_power(q, qd)
+    assert power > 0.0 and type(power) is float
+    # a quadratic form of the rates: four times the power at twice the rates, none at rest
+    assert flexible.dissipation_power(q, 2.0 * qd) == pytest.approx(4.0 * power, rel=1e-12)
+    assert flexible.dissipation_power(q, np.zeros(flexible.n_dof)) == 0.0
+    # only the shaft's modal rates are damped: the joints' rates dissipate nothing
+    joints_only = np.concatenate([qd[:2], np.zeros(flexible.n_dof - 2)])
+    assert flexible.dissipation_power(q, joints_only) == pytest.approx(0.0, abs=1e-12)
