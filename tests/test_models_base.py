@@ -62,6 +62,14 @@ def test_parameters_and_drive_are_bound(rigid):
         _fake(equations, rigid.p, np.ones((3, 2)))
 
 
+def test_the_rigid_model_refuses_other_parameters():
+    from golfswing.errors import ParameterError
+    from golfswing.models.rigid import RigidDoublePendulum
+
+    with pytest.raises(ParameterError, match=r"^RigidDoublePendulum: params: expected RigidParams, got 'x'$"):
+        RigidDoublePendulum("x")
+
+
 def test_held_masks_and_their_refusal(rigid):
     assert rigid.held_mask([WRIST]).tolist() == [False, True]
     assert rigid.held_mask([ARM, WRIST]).tolist() == [True, True] and rigid.held_mask([]).dtype == np.bool_
@@ -200,6 +208,10 @@ def test_the_flexible_shafts_damping_dissipates_twice_rayleighs_function():
     # a quadratic form of the rates: four times the power at twice the rates, none at rest
     assert flexible.dissipation_power(q, 2.0 * qd) == pytest.approx(4.0 * power, rel=1e-12)
     assert flexible.dissipation_power(q, np.zeros(flexible.n_dof)) == 0.0
+    # the strain energy is a quadratic form of the modal coordinates alone
+    strain = flexible.elastic_energy(q)
+    assert strain > 0.0 and flexible.elastic_energy(np.concatenate([q[:2], 2.0 * q[2:]])) == pytest.approx(4.0 * strain)
+    assert flexible.elastic_energy(np.concatenate([q[:2], np.zeros(flexible.n_dof - 2)])) == 0.0
     # only the shaft's modal rates are damped: the joints' rates dissipate nothing
     joints_only = np.concatenate([qd[:2], np.zeros(flexible.n_dof - 2)])
     assert flexible.dissipation_power(q, joints_only) == pytest.approx(0.0, abs=1e-12)
