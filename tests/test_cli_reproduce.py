@@ -114,3 +114,42 @@ def test_the_whole_report_reuses_forces_and_leaves_out_animations(invoke, chapte
     assert chapter.runs == [folder] * 3 and len(chapter.animations) == 2
     [line] = lines(quiet.stdout)
     assert line.startswith(summary) and quiet.stderr == ""
+
+
+@pytest.fixture()
+def importable_chapters(monkeypatch) -> None:
+    """Chapters ch4, shot and bad played by a module a spawned worker can import (tests/stand_in_chapters.py)."""
+    for key in list(CHAPTERS):
+        monkeypatch.delitem(CHAPTERS, key)
+    for key in ("ch4", "shot", "bad"):
+        monkeypatch.setitem(CHAPTERS, key, "stand_in_chapters")
+
+
+@pytest.mark.cli("reproduce --jobs")
+def test_chapters_in_worker_processes_give_the_report_of_one_process(invoke, importable_chapters, tmp_path):
+    import os
+
+    from golfswing.reproduction.full import reproduce_all
+
+    del CHAPTERS["bad"]  # the fixture restores it
+    serial = reproduce_all(tmp_path / "serial", chapters=["ch4", "shot"], animations=False, jobs=1)
+    done = invoke("reproduce", "--out", tmp_path / "parallel", "--jobs", "2", "--no-animations")
+    assert done.code == 0, done.stderr
+    parallel = ChapterReport.load(tmp_path / "parallel" / "ch4"), ChapterReport.load(tmp_path / "parallel" / "shot")
+    for one, other in zip(serial.chapters.values(), parallel, strict=True):
+        assert [(c.quantity, c.ours) for c in one.comparisons] == [(c.quantity, c.ours) for c in other.comparisons]
+    pids = {int(pd.read_csv(tmp_path / "parallel" / c / "process.csv")["pid"][0]) for c in ("ch4", "shot")}
+    assert os.getpid() not in pids and len(pids) == 2  # each chapter in its own worker, none here
+    assert {int(r.tables["process"]["pid"][0]) for r in serial.chapters.values()} == {os.getpid()}
+    page = (tmp_path / "parallel" / "index.html").read_text()
+    assert page.index("ch4") < page.index("shot")  # the report keeps the chapters' order, not the finishing one
+    assert invoke("reproduce", "--out", tmp_path / "x", "--jobs", "0").code == 2
+
+
+def test_a_failing_chapter_in_a_worker_stops_the_run_with_its_message(importable_chapters, tmp_path):
+    from golfswing.errors import GolfswingError
+    from golfswing.reproduction.full import FINGERPRINT_FILE, reproduce_all
+
+    with pytest.raises(GolfswingError, match="stand-in chapter bad: fails on purpose"):
+        reproduce_all(tmp_path, chapters=["ch4", "bad"], animations=False, jobs=2)
+    assert not (tmp_path / "index.html").exists() and not (tmp_path / "bad" / FINGERPRINT_FILE).exists()

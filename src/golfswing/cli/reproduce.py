@@ -34,8 +34,16 @@ EXIT_DISAGREES = 1
     is_flag=True,
     help="Skip the per-chapter swing animations of the whole report (one CHAPTER writes none).",
 )
+@click.option(
+    "--jobs",
+    type=click.IntRange(min=1),
+    default=None,
+    help="Chapters run at once, each in its own process (default: one per core; 1: one after the other here).",
+)
 @click.option("--quiet", is_flag=True, help="No progress display.")
-def reproduce(chapter: str | None, out_dir: Path, force: bool, no_animations: bool, quiet: bool) -> None:
+def reproduce(
+    chapter: str | None, out_dir: Path, force: bool, no_animations: bool, jobs: int | None, quiet: bool
+) -> None:
     """Reproduce CHAPTER into --out, or with no CHAPTER every chapter with index.html and report.md.
 
     Exits 1 (after writing the report) when a comparison disagrees with its
@@ -56,7 +64,12 @@ def reproduce(chapter: str | None, out_dir: Path, force: bool, no_animations: bo
     from golfswing.reproduction.full import reproduce_all
 
     full = reproduce_all(
-        out_dir, force=force, progress=progress, animations=not no_animations, log=None if quiet else click.echo
+        out_dir,
+        force=force,
+        progress=progress,
+        animations=not no_animations,
+        log=None if quiet else click.echo,
+        jobs=jobs,
     )
     click.echo(f"wrote {full.index_html} and {full.report_md}: {full.summary()}")
     _exit_on_disagreement(full.disagreements)

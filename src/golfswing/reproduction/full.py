@@ -21,7 +21,7 @@ from pathlib import Path
 
 from golfswing.errors import GolfswingError
 from golfswing.io import atomic_write_text
-from golfswing.reproduction import CHAPTERS, run_chapter
+from golfswing.reproduction import CHAPTERS
 from golfswing.reproduction.report import (
     CHAPTER_FILE,
     EXPECTED_OUTSIDE,
@@ -135,6 +135,67 @@ def _chapter_animation(chapter: str, path: Path) -> bool:
     return True
 
 
+def _run_and_stamp(chapter: str, module: str, folder: Path, animations: bool, fingerprint: str) -> float:
+    """Run one chapter into ``folder``, animate it, stamp it; the seconds it took (also a worker's task)."""
+    start = time.perf_counter()
+    stamp = folder / FINGERPRINT_FILE
+    if stamp.exists():  # a chapter without its stamp is redone by the next run, whatever else is there
+        stamp.unlink()
+    report: ChapterReport = importlib.import_module(module).run(folder, progress=False)
+    report.write(folder)
+    if animations:
+        _chapter_animation(chapter, folder / ANIMATION_FILE)
+    else:  # an animation left by an earlier run may show other code's swing: link none
+        (folder / ANIMATION_FILE).unlink(missing_ok=True)
+    atomic_write_text(stamp, fingerprint)
+    return time.perf_counter() - start
+
+
+def _run_in_workers(
+    to_run: Sequence[str],
+    out: Path,
+    workers: int,
+    animations: bool,
+    fingerprint: str,
+    done: Callable[[str, float], None],
+) -> None:
+    """Run ``to_run`` in ``workers`` fresh processes, calling ``done`` as each chapter finishes.
+
+    Chapters are independent (each writes only its own folder), so the order they finish in changes nothing.
+    The workers are spawned, not forked: each imports what its chapter needs, and coverage measurement of
+    subprocesses (``patch = subprocess``) sees them.
+    """
+    import multiprocessing
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+    from concurrent.futures.process import BrokenProcessPool
+
+    from golfswing.parallel import deferred_interrupt, ignore_interrupt, stop_pool
+
+    with deferred_interrupt() as interrupted:
+        spawn = multiprocessing.get_context("spawn")
+        pool = ProcessPoolExecutor(max_workers=workers, mp_context=spawn, initializer=ignore_interrupt)
+        try:
+            pending = {pool.submit(_run_and_stamp, c, CHAPTERS[c], out / c, animations, fingerprint): c for c in to_run}
+            while pending:
+                finished, _ = wait(pending, timeout=0.1, return_when=FIRST_COMPLETED)
+                if interrupted():
+                    raise KeyboardInterrupt
+                for future in finished:
+                    chapter = pending.pop(future)
+                    try:
+                        elapsed = future.result()
+                    except BrokenProcessPool:
+                        raise GolfswingError(
+                            f"chapter {chapter}: its worker process died (out of memory, or killed); "
+                            "a rerun redoes the chapters that did not finish"
+                        ) from None
+                    done(chapter, elapsed)
+        except BaseException:
+            stop_pool(pool)  # Ctrl-C or a failed chapter: the other chapters stop now
+            raise
+        pool.shutdown(wait=True)  # workers exit normally (a coverage measurement of them is saved)
+
+
 def reproduce_all(
     out_dir: str | Path,
     chapters: Sequence[str] | None = None,
@@ -142,13 +203,22 @@ def reproduce_all(
     progress: bool = False,
     animations: bool = True,
     log: Callable[[str], None] | None = None,
+    jobs: int | None = None,
 ) -> FullReport:
-    """Run (or reuse) every chapter's study and write ``index.html`` and ``report.md`` into ``out_dir``."""
+    """Run (or reuse) every chapter's study and write ``index.html`` and ``report.md`` into ``out_dir``.
+
+    ``jobs`` chapters run at once, each in its own process (default: one per available core; 1 runs them
+    one after the other in this process).  The results do not depend on it.
+    """
+    from golfswing.parallel import available_cores
+
     out = Path(out_dir)
     wanted = list(CHAPTERS) if chapters is None else list(chapters)
     unknown = [c for c in wanted if c not in CHAPTERS]
     if unknown:
         raise GolfswingError(f"chapter {unknown[0]!r}: unknown (expected: {', '.join(CHAPTERS)})")
+    if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1):
+        raise GolfswingError(f"jobs {jobs!r}: must be a whole number >= 1")
     fingerprint = source_fingerprint()
     reports: dict[str, ChapterReport] = {}
     reused: list[str] = []
@@ -156,34 +226,43 @@ def reproduce_all(
     seconds: dict[str, float] = {}
     from tqdm import tqdm
 
-    bar = tqdm(wanted, desc="reproduce", unit="chapter", disable=not progress)
-    for chapter in bar:
+    bar = tqdm(total=len(wanted), desc="reproduce", unit="chapter", disable=not progress)
+
+    def finished(chapter: str, elapsed: float) -> None:
+        reports[chapter] = ChapterReport.load(out / chapter)
+        seconds[chapter] = elapsed
         bar.set_postfix_str(chapter)
-        folder = out / chapter
-        stamp = folder / FINGERPRINT_FILE
-        start = time.perf_counter()
-        if not force and stamp.is_file() and stamp.read_text() == fingerprint and (folder / CHAPTER_FILE).is_file():
-            reports[chapter] = ChapterReport.load(folder)
-            reused.append(chapter)
-        else:
-            if stamp.exists():
-                stamp.unlink()
-            reports[chapter] = run_chapter(chapter, folder, progress=False)
-            if animations:
-                _chapter_animation(chapter, folder / ANIMATION_FILE)
-            else:  # an animation left by an earlier run may show other code's swing: link none
-                (folder / ANIMATION_FILE).unlink(missing_ok=True)
-            atomic_write_text(stamp, fingerprint)
-        if (folder / ANIMATION_FILE).is_file():
-            gifs[chapter] = f"{chapter}/{ANIMATION_FILE}"
-        seconds[chapter] = time.perf_counter() - start
+        bar.update()
         if log is not None:
-            state = "reused" if chapter in reused else f"{seconds[chapter]:.1f} s"
-            log(f"{chapter}: {reports[chapter].title} ({state})")
+            log(f"{chapter}: {reports[chapter].title} ({'reused' if chapter in reused else f'{elapsed:.1f} s'})")
+
+    for chapter in wanted:
+        stamp = out / chapter / FINGERPRINT_FILE
+        if (
+            not force
+            and stamp.is_file()
+            and stamp.read_text() == fingerprint
+            and (out / chapter / CHAPTER_FILE).is_file()
+        ):
+            reused.append(chapter)
+    to_run = [c for c in wanted if c not in reused]
+    workers = min(available_cores() if jobs is None else jobs, len(to_run))
+    for chapter in wanted if workers <= 1 else reused:  # one at a time: in the report's order
+        if chapter in reused:
+            finished(chapter, 0.0)
+        else:
+            finished(chapter, _run_and_stamp(chapter, CHAPTERS[chapter], out / chapter, animations, fingerprint))
+    if workers > 1:
+        _run_in_workers(to_run, out, workers, animations, fingerprint, finished)
+    bar.close()
+    reports = {chapter: reports[chapter] for chapter in wanted}  # the report keeps the chapters' order
+    for chapter in wanted:
+        if (out / chapter / ANIMATION_FILE).is_file():
+            gifs[chapter] = f"{chapter}/{ANIMATION_FILE}"
     versions = software_versions()
     index = atomic_write_text(out / "index.html", render_index(reports, gifs, versions, reused))
     report_md = atomic_write_text(out / "report.md", render_markdown(reports, gifs, versions))
-    return FullReport(out, reports, reused, gifs, seconds, index, report_md)
+    return FullReport(out, reports, reused, gifs, {c: seconds[c] for c in wanted}, index, report_md)
 
 
 def _cell(value: object) -> str:

@@ -29,12 +29,9 @@ from __future__ import annotations
 
 import json
 import os
-import signal
-import threading
 import time
 from collections import deque
 from collections.abc import Callable, Iterator
-from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -44,6 +41,7 @@ from golfswing.analysis.study.evaluate import evaluate_chunk
 from golfswing.analysis.study.spec import StudySpec, load_spec
 from golfswing.errors import GolfswingError, ParameterError
 from golfswing.io import atomic_write, atomic_write_text
+from golfswing.parallel import deferred_interrupt, ignore_interrupt, stop_pool
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -69,11 +67,6 @@ class EngineInfo:
 
 
 # -- engines ------------------------------------------------------------------------------------
-def _ignore_interrupt() -> None:
-    """Worker processes leave Ctrl-C to the parent, which stops them."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
 def _local_results(
     spec: StudySpec, chunks: list[Chunk], workers: int, retries: int
 ) -> Iterator[tuple[Chunk, pd.DataFrame]]:
@@ -87,9 +80,9 @@ def _local_results(
 
     remaining = {chunk.index: chunk for chunk in chunks}  # in order; finished chunks leave it
     attempts = 0
-    with _deferred_interrupt() as interrupted:
+    with deferred_interrupt() as interrupted:
         while remaining:
-            pool = ProcessPoolExecutor(max_workers=workers, initializer=_ignore_interrupt)
+            pool = ProcessPoolExecutor(max_workers=workers, initializer=ignore_interrupt)
             pending = {}
             queue = deque(remaining.values())
             window = 4 * workers  # enough to keep every worker busy, few enough to stop quickly
@@ -115,39 +108,7 @@ def _local_results(
                     ) from None
                 continue
             finally:
-                _stop_pool(pool)
-
-
-@contextmanager
-def _deferred_interrupt() -> Iterator[Callable[[], bool]]:
-    """Ctrl-C sets a flag the pool loop checks between waits instead of interrupting the pool's own bookkeeping.
-
-    A KeyboardInterrupt raised inside ``submit`` or ``wait`` leaves the executor half-updated, and its exit hook
-    then prints a traceback at interpreter shutdown.  Off the main thread signals cannot be caught, so nothing changes.
-    """
-    if threading.current_thread() is not threading.main_thread():
-        yield lambda: False
-        return
-    caught = threading.Event()
-    previous = signal.signal(signal.SIGINT, lambda signum, frame: caught.set())
-    try:
-        yield caught.is_set
-    finally:
-        signal.signal(signal.SIGINT, previous)
-
-
-def _stop_pool(pool: object) -> None:
-    """Shut a process pool down now: queued chunks cancelled, running workers ended."""
-    processes = dict(getattr(pool, "_processes", None) or {})
-    pool.shutdown(wait=False, cancel_futures=True)  # type: ignore[attr-defined]
-    for process in processes.values():
-        if process.is_alive():
-            process.terminate()
-    for process in processes.values():
-        process.join(timeout=5)
-    # join the pool's manager thread too: left running, its exit hook writes to a closed pipe at
-    # interpreter shutdown and prints a traceback after Ctrl-C
-    pool.shutdown(wait=True)  # type: ignore[attr-defined]
+                stop_pool(pool)
 
 
 def scheduler_address(scheduler: str | None) -> str | None:
