@@ -75,6 +75,7 @@ def atomic_write(path: str | Path, write: Callable[[Path], None]) -> Path:
     """
     path = output_path(path)
     tmp_path: Path | None = None
+    moving = False
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent)
@@ -82,15 +83,18 @@ def atomic_write(path: str | Path, write: Callable[[Path], None]) -> Path:
         os.close(fd)
         write(tmp_path)
         os.chmod(tmp_path, 0o666 & ~_umask())  # mkstemp makes the file private; give it the usual mode
+        moving = True
         os.replace(tmp_path, path)
-        _written.append(path)
     except OutputError:
         raise
     except OSError as exc:
         raise OutputError(f"{path}: cannot write ({exc.strerror or exc})") from None
     finally:
-        if tmp_path is not None and tmp_path.exists():
-            tmp_path.unlink()
+        if tmp_path is not None:
+            if tmp_path.exists():
+                tmp_path.unlink()  # never moved onto path: nothing of it is kept
+            elif moving:  # moved: path is whole, and counted even when Ctrl-C arrived just after the move
+                _written.append(path)
     return path
 
 

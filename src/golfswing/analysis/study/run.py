@@ -100,6 +100,7 @@ def _local_results(
                         del remaining[chunk.index]
                         yield chunk, frame
             except BrokenProcessPool:
+                stop_pool(pool)
                 attempts += 1
                 if attempts > retries:
                     raise StudyIncomplete(
@@ -107,8 +108,10 @@ def _local_results(
                         "rerun to resume"
                     ) from None
                 continue
-            finally:
+            except BaseException:  # Ctrl-C, a failed chunk, or the caller stopped reading: stop the workers now
                 stop_pool(pool)
+                raise
+            pool.shutdown(wait=True)  # every chunk done: the workers exit normally
 
 
 def scheduler_address(scheduler: str | None) -> str | None:
