@@ -20,6 +20,7 @@ def test_ci_runs_the_readme_test_command_with_the_coverage_floor():
     assert len(ci) == 1, ci
     assert ci[0] in readme, f"CI runs pytest {' '.join(ci[0])}; the README says {readme}"
     assert {"--cov", "--cov-append", "--cov-fail-under=90"} <= set(ci[0])
+    assert {"-n", "--dist", "loadfile"} <= set(ci[0])  # a worker per core, each test file in one worker
 
 
 def test_coverage_measures_the_package_without_its_generated_code():
