@@ -12,9 +12,9 @@ A parameter file that :func:`golfswing.load_params` refuses must be refused with
 naming a key or section the mutation touched, and the CLI must print exactly that message.
 
 Three commands are fuzzed up to the point where their long work would start, not through it: the report
-(``reproduce``: a chapter's ``run``), the explorer (``explore``: Panel's server) and a study (``study run``:
-its engines). There a stub stops the run and the case counts as accepted (exit 0): every check of the
-options, the spec and the output folder has passed by then.
+(``reproduce``: a chapter's ``run``, or the worker processes of several chapters), the explorer (``explore``:
+Panel's server) and a study (``study run``: its engines). There a stub stops the run and the case counts as
+accepted (exit 0): every check of the options, the spec and the output folder has passed by then.
 
 Profiles (tests/conftest.py, docs/testing.md): ``ci`` (default) runs a few cases per test with a fixed
 seed; ``GOLFSWING_HYPOTHESIS_PROFILE=thorough`` runs ``THOROUGH_FACTOR`` times as many with fresh seeds
@@ -430,7 +430,7 @@ def long_jobs_stubbed() -> Iterator[None]:
     import importlib
 
     from golfswing.analysis.study import run as study_run
-    from golfswing.reproduction import CHAPTERS
+    from golfswing.reproduction import CHAPTERS, full
     from golfswing.visualisation.explorer import app
 
     def reached(*args: Any, **kwargs: Any) -> Any:
@@ -438,6 +438,7 @@ def long_jobs_stubbed() -> Iterator[None]:
 
     chapter_modules = [importlib.import_module(module) for module in CHAPTERS.values()]
     patches: list[tuple[Any, str, Any]] = [(m, "run", reached) for m in chapter_modules]
+    patches += [(full, "_run_in_workers", reached)]  # several chapters: worker processes, which see no stub
     patches += [(app.pn, "serve", reached), (app, "_warm_up", lambda: None)]
     patches += [(study_run, "_local_results", reached), (study_run, "_dask_client", reached)]
     saved = [(owner, name, getattr(owner, name)) for owner, name, _ in patches]
