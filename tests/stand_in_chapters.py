@@ -20,4 +20,3 @@ def run(out_dir: Path, progress: bool = False) -> ChapterReport:
     row = Comparison("NW v_h, maximum criterion", 47.0741, swing.head_speed, "m/s", tolerance=5e-4)
     return ChapterReport(Path(out_dir).name, "stand-in chapter", comparisons=[row],
                          tables={"process": pd.DataFrame({"pid": [os.getpid()]})})  # fmt: skip
-
