@@ -15,11 +15,14 @@ It prints the backend the evaluator used for the flexible swings: ``reference``
 then that one.  Results of runs 2 and 3 are checked to be identical.
 
     .venv/bin/python benchmarks/bench_study.py [--swings 1100] [--baseline 40] [--workers 2]
+
+More than 11 000 swings draw more golfers from the same population (the shipped spec has 1000).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import logging
 import math
@@ -35,8 +38,8 @@ from golfswing import simulate
 from golfswing.analysis.study import Design, StudyResult, apply_factors, load_spec
 
 
-def study_command(out: Path, golfers: int, *extra: str) -> tuple[float, dict]:
-    command = [sys.executable, "-m", "golfswing", "study", "shaft-fitting", "--out", str(out)]
+def study_command(spec: str, out: Path, golfers: int, *extra: str) -> tuple[float, dict]:
+    command = [sys.executable, "-m", "golfswing", "study", spec, "--out", str(out)]
     command += ["--sample", str(golfers), "--json", "--quiet", *extra]
     start = time.perf_counter()
     done = subprocess.run(command, capture_output=True, text=True, check=False)
@@ -44,6 +47,16 @@ def study_command(out: Path, golfers: int, *extra: str) -> tuple[float, dict]:
     if done.returncode != 0:
         raise SystemExit(f"golfswing study failed: {done.stderr}")
     return wall, json.loads(done.stdout)
+
+
+def population_spec(tmp: Path, golfers: int) -> str:
+    """The shipped spec, or (more golfers than its population) the same spec drawing ``golfers`` golfers."""
+    spec = load_spec("shaft-fitting")
+    if golfers <= spec.samples:
+        return "shaft-fitting"
+    path = tmp / "shaft-fitting-large.toml"
+    path.write_text(dataclasses.replace(spec, samples=golfers).to_toml())
+    return str(path)
 
 
 def baseline_loop(golfers: int, count: int) -> float:
@@ -123,7 +136,10 @@ def main() -> None:
 
     with tempfile.TemporaryDirectory() as tmp:
         local_out = Path(tmp) / "local"
-        wall, summary = study_command(local_out, golfers, "--workers", str(options.workers))
+        spec = population_spec(Path(tmp), golfers)
+        wall, summary = study_command(spec, local_out, golfers, "--workers", str(options.workers))
+        if summary["swings"] != swings:  # the rates below divide by the swings asked for
+            raise SystemExit(f"the study ran {summary['swings']} swings, not {swings}")
         backends = ", ".join(f"{k} ({v} swings)" for k, v in summary["backends"].items())
         print(f"evaluator backend: {backends}" + ("  [provisional: reference path]" if "reference" in backends else ""))
         print(f"golfswing study, local, {options.workers} workers: {wall:.1f} s wall (command), "
@@ -139,7 +155,7 @@ def main() -> None:
         ) as cluster:
             up = time.perf_counter() - start
             dask_out = Path(tmp) / "dask"
-            dask_wall, dask_summary = study_command(dask_out, golfers, "--scheduler", cluster.scheduler_address)
+            dask_wall, dask_summary = study_command(spec, dask_out, golfers, "--scheduler", cluster.scheduler_address)
             local_ms, swing_ms = engine_overhead(Path(tmp), None, options.workers)
             dask_ms, _ = engine_overhead(Path(tmp), cluster.scheduler_address, options.workers)
         print(f"golfswing study, Dask (2 worker processes, cluster start-up {up:.1f} s not counted): "

@@ -185,15 +185,16 @@ def test_an_unreachable_target_speed_says_what_is_attainable():
     ("options", "fragment"),
     [
         ({"wrist_torque_max_Nm": -1.0}, "wrist_torque_max_Nm: -1 N m is outside the plausible range"),
-        ({"objective": "min-wrist-effort"}, "needs --target-head-speed-m-s"),
-        ({"target_head_speed_m_s": 50.0}, "only used by --objective min-wrist-effort"),
-        ({"shoulder_power_max_W": 1000.0}, "needs --shoulder-torque-max"),
+        ({"objective": "min-wrist-effort"}, "needs target_head_speed_m_s"),
+        ({"target_head_speed_m_s": 50.0}, "only used by objective min-wrist-effort"),
+        ({"shoulder_power_max_W": 1000.0}, "needs shoulder_torque_max_Nm"),
         ({"criterion": "sideways"}, "criterion"),
     ],
 )
 def test_bad_options_are_refused_by_name_before_any_solve(options, fragment):
-    with pytest.raises(ParameterError, match=fragment):
+    with pytest.raises(ParameterError, match=fragment) as refused:
         optimize(preset="lampsa-driver", baseline=False, **options)
+    assert "--" not in str(refused.value)  # the library names its arguments; the CLI renames them as options
 
 
 # -- the command line -----------------------------------------------------------------------------------------------

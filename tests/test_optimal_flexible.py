@@ -61,9 +61,9 @@ def test_with_modes_truncates_the_shaft_and_keeps_its_damping():
 
 
 def test_objectives_the_flexible_model_does_not_solve_are_refused_before_any_solve():
-    with pytest.raises(ParameterError, match="--ball-position-m: not solved for the flexible model"):
+    with pytest.raises(ParameterError, match="ball_position_m: not solved for the flexible model"):
         optimize(preset="driver", ball_position_m=0.2)
-    with pytest.raises(ParameterError, match="--modes 1: only for the flexible model"):
+    with pytest.raises(ParameterError, match="n_modes 1: only for the flexible model"):
         optimize(preset="lampsa-driver", n_modes=1)
 
 

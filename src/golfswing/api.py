@@ -752,12 +752,12 @@ def optimize(
         preset = registry.default_preset(model)
     resolved = resolve_params(params, preset)
     if model is not None and model != resolved.model:
-        raise ParameterError(f"--model {model}: the parameters are for the {resolved.model!r} model")
+        raise ParameterError(f"model {model}: the parameters are for the {resolved.model!r} model")
     if objective == "carry":
         from golfswing.analysis.optimal_carry import optimize_carry
 
         if target_head_speed_m_s is not None:
-            raise ParameterError("--target-head-speed-m-s: only used by --objective min-wrist-effort")
+            raise ParameterError("target_head_speed_m_s: only used by objective min-wrist-effort")
         return optimize_carry(
             resolved,
             wrist_torque_max_Nm=wrist_torque_max_Nm,

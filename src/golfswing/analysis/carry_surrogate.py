@@ -210,7 +210,7 @@ def build_carry_surrogate(
         )["carry_m"]
         if not np.all(np.isfinite(carry)):
             raise OptimizationError(
-                "--objective carry: the face moves away from the ball somewhere in the box of impact states "
+                "objective carry: the face moves away from the ball somewhere in the box of impact states "
                 f"{box.to_dict()}; no carry to optimize there"
             )
         trial = CarrySurrogate(
@@ -226,6 +226,6 @@ def build_carry_surrogate(
         if result.fit_error_m <= FIT_TOLERANCE_M:
             return result
     raise OptimizationError(
-        f"--objective carry: the carry surrogate misses the shot pipeline by {result.fit_error_m:.3f} m "
+        f"objective carry: the carry surrogate misses the shot pipeline by {result.fit_error_m:.3f} m "
         f"(tolerance {FIT_TOLERANCE_M} m) with {'x'.join(str(len(a)) for a in result.axes)} nodes"
     )

@@ -99,31 +99,31 @@ class OptimalSwingProblem:
     def __post_init__(self) -> None:
         T = self.wrist_torque_max_Nm
         if not (isinstance(T, (int, float)) and math.isfinite(T) and T > 0):
-            raise ParameterError(f"--wrist-torque-max: must be a positive number of N m, got {T!r}")
+            raise ParameterError(f"wrist_torque_max_Nm: must be a positive number of N m, got {T!r}")
         if self.criterion not in CRITERIA:
-            raise ParameterError(f"--criterion {self.criterion!r}: expected one of {', '.join(CRITERIA)}")
+            raise ParameterError(f"criterion {self.criterion!r}: expected one of {', '.join(CRITERIA)}")
         if self.objective not in (*OBJECTIVES, *RANGE_OBJECTIVES):
-            raise ParameterError(f"--objective {self.objective!r}: expected one of {', '.join(OBJECTIVES)}")
+            raise ParameterError(f"objective {self.objective!r}: expected one of {', '.join(OBJECTIVES)}")
         if self.objective == "min-wrist-effort":
             v = self.target_head_speed_m_s
             if v is None:
-                raise ParameterError("--objective min-wrist-effort: needs --target-head-speed-m-s")
+                raise ParameterError("objective min-wrist-effort: needs target_head_speed_m_s")
             if not (math.isfinite(v) and v > 0):
-                raise ParameterError(f"--target-head-speed-m-s: must be a positive speed in m/s, got {v!r}")
+                raise ParameterError(f"target_head_speed_m_s: must be a positive speed in m/s, got {v!r}")
         elif self.target_head_speed_m_s is not None:
-            raise ParameterError("--target-head-speed-m-s: only used by --objective min-wrist-effort")
+            raise ParameterError("target_head_speed_m_s: only used by objective min-wrist-effort")
         if (self.objective == "carry") != (self.carry is not None):
             raise ValueError("objective 'carry' and the carry surrogate's terms go together")
         if self.ball_position_m is not None and not math.isfinite(self.ball_position_m):
-            raise ParameterError(f"--ball-position-m: must be a finite distance in m, got {self.ball_position_m!r}")
+            raise ParameterError(f"ball_position_m: must be a finite distance in m, got {self.ball_position_m!r}")
         S, P = self.shoulder_torque_max_Nm, self.shoulder_power_max_W
         if S is not None and not (math.isfinite(S) and S > 0):
-            raise ParameterError(f"--shoulder-torque-max: must be a positive number of N m, got {S!r}")
+            raise ParameterError(f"shoulder_torque_max_Nm: must be a positive number of N m, got {S!r}")
         if P is not None:
             if S is None:
-                raise ParameterError("--shoulder-power-max-W: needs --shoulder-torque-max (the shoulder as a control)")
+                raise ParameterError("shoulder_power_max_W: needs shoulder_torque_max_Nm (the shoulder as a control)")
             if not (math.isfinite(P) and P > 0):
-                raise ParameterError(f"--shoulder-power-max-W: must be a positive power in W, got {P!r}")
+                raise ParameterError(f"shoulder_power_max_W: must be a positive power in W, got {P!r}")
 
     @property
     def shoulder_is_control(self) -> bool:

@@ -286,7 +286,7 @@ def optimize_carry(
     if not isinstance(params, RigidParams):
         why = "a flexible shaft's bent tip turns the face" if params.model == "flexible" else "no face or plane"
         raise ParameterError(
-            f"--objective carry: the rigid model only (the {params.model!r} model's impact is not in the carry "
+            f"objective carry: the rigid model only (the {params.model!r} model's impact is not in the carry "
             f"surrogate: {why}); use a rigid preset such as lampsa-driver"
         )
     started = time.perf_counter()
@@ -348,20 +348,20 @@ def optimize_carry(
             break
         if growths >= MAX_BOX_GROWTHS:
             raise OptimizationError(
-                "--objective carry: the optimum still presses on the box of impact states "
+                "objective carry: the optimum still presses on the box of impact states "
                 f"({', '.join(sorted(sides))}) after {growths} growths: {surrogate.box.to_dict()}"
             )
         growths += 1
         surrogate = build_carry_surrogate(surrogate.box.grown(sides), phi, face, model.head_mass, ball, air)
     schedule = schedule_of(carry_problem, solve.solution)
     verification = verify(carry_problem, solve.solution, schedule)
-    verification.require_agreement("--objective carry: ")
+    verification.require_agreement("objective carry: ")
     shot = simulate_shot(verification.swing, face, ball, air, ground)
     report(progress, "done", f"carry optimum {shot.carry_m:.2f} m, verified")
     surrogate_carry = float(surrogate(*np.array(point)[:, None])[0])
     if not abs(shot.carry_m - surrogate_carry) <= CARRY_TOLERANCE_M:
         raise OptimizationError(
-            f"--objective carry: the re-simulated shot carries {shot.carry_m:.3f} m against the surrogate's "
+            f"objective carry: the re-simulated shot carries {shot.carry_m:.3f} m against the surrogate's "
             f"{surrogate_carry:.3f} m (tolerance {CARRY_TOLERANCE_M} m); not reported as an optimum"
         )
     return CarryOptimalSwingResult(

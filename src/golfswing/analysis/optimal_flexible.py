@@ -77,11 +77,11 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.objective != "head-speed":
-            raise ParameterError(f"--objective {self.objective}: the flexible model solves only head-speed")
+            raise ParameterError(f"objective {self.objective}: the flexible model solves only head-speed")
         if self.ball_position_m is not None:
-            raise ParameterError("--ball-position-m: not solved for the flexible model (only the free impact)")
+            raise ParameterError("ball_position_m: not solved for the flexible model (only the free impact)")
         if self.shoulder_is_control:
-            raise ParameterError("--shoulder-torque-max: not solved for the flexible model (the preset's profile)")
+            raise ParameterError("shoulder_torque_max_Nm: not solved for the flexible model (the preset's profile)")
         B = self.modal_bound_m
         if B is not None and not (math.isfinite(B) and B > 0):
             raise ParameterError(f"modal_bound_m: must be a positive length in m, got {B!r}")

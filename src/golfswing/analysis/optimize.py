@@ -137,11 +137,11 @@ def optimize_swing(
         from golfswing.analysis.optimal_flexible import FREE_INTERVALS, optimize_flexible_swing
 
         refused = {
-            "--objective": objective != "head-speed",
-            "--target-head-speed-m-s": target_head_speed_m_s is not None,
-            "--ball-position-m": ball_position_m is not None,
-            "--shoulder-torque-max": shoulder_torque_max_Nm is not None,
-            "--shoulder-power-max-W": shoulder_power_max_W is not None,
+            "objective": objective != "head-speed",
+            "target_head_speed_m_s": target_head_speed_m_s is not None,
+            "ball_position_m": ball_position_m is not None,
+            "shoulder_torque_max_Nm": shoulder_torque_max_Nm is not None,
+            "shoulder_power_max_W": shoulder_power_max_W is not None,
         }
         for option, given in refused.items():
             if given:
@@ -158,7 +158,7 @@ def optimize_swing(
             progress=progress,
         )
     if n_modes is not None:
-        raise ParameterError(f"--modes {n_modes}: only for the flexible model, not the {params.model!r} one")
+        raise ParameterError(f"n_modes {n_modes}: only for the flexible model, not the {params.model!r} one")
     if not isinstance(params, RigidParams):
         raise ParameterError(
             f"optimize: the {params.model!r} model has no optimal-control problem here; use a rigid preset "
@@ -198,7 +198,7 @@ def optimize_swing(
         if ball_position_m is not None:
             low, high = _ball_position_range(problem, starts, free_intervals)
             raise OptimizationError(
-                f"--ball-position-m {ball_position_m:g}: no swing within the bounds has its impact there "
+                f"ball_position_m {ball_position_m:g}: no swing within the bounds has its impact there "
                 f"({exc}); the attainable ball positions are {low:.4f} .. {high:.4f} m"
             ) from None
         raise
@@ -235,7 +235,7 @@ def _check_target_speed(problem: OptimalSwingProblem, starts: dict[str, SwingRes
         raise OptimizationError("the head-speed problem itself did not solve, so no target speed can be checked")
     if target > best:
         raise OptimizationError(
-            f"--target-head-speed-m-s {target:g}: cannot be reached with |wrist torque| <= "
+            f"target_head_speed_m_s {target:g}: cannot be reached with |wrist torque| <= "
             f"{problem.wrist_torque_max_Nm:g} N m by the {problem.criterion} criterion; the best attainable is "
             f"{best:.4f} m/s"
         )

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 import click
 
 from golfswing.cli.options import dumps, output_file_option, params_options
-from golfswing.errors import ParameterError
+from golfswing.errors import OptimizationError, ParameterError
 
 
 @click.command("optimize")
@@ -110,8 +111,8 @@ def optimize_command(**options: Any) -> None:
             baseline=not options["no_baseline"],
             n_modes=options["n_modes"],
         )
-    except ParameterError as exc:
-        raise ParameterError(_option_named(str(exc))) from None
+    except (ParameterError, OptimizationError) as exc:
+        raise type(exc)(_option_named(str(exc))) from None
     written = []
     if options["csv_file"] is not None:
         from golfswing.analysis.optimize import write_csv
@@ -125,7 +126,7 @@ def optimize_command(**options: Any) -> None:
         click.echo(f"wrote {', '.join(written)}", err=True)
 
 
-#: The API's argument names as this command's options, for the messages of out-of-range values.
+#: The API's argument names as this command's options: the library's messages name its arguments
 OPTION_OF = {
     "wrist_torque_max_Nm": "--wrist-torque-max",
     "target_head_speed_m_s": "--target-head-speed-m-s",
@@ -133,16 +134,21 @@ OPTION_OF = {
     "shoulder_torque_max_Nm": "--shoulder-torque-max",
     "shoulder_power_max_W": "--shoulder-power-max-W",
     "mesh_tolerance": "--mesh-tolerance",
+    "n_modes": "--modes",
 }
+#: arguments spelled as plain words, renamed only where a message starts with one or names an objective
+WORD_OPTIONS = ("objective", "criterion", "model")
 
 
 def _option_named(message: str) -> str:
-    """'optimize: wrist_torque_max_Nm: -1 N m is outside ...' -> '--wrist-torque-max: -1 N m is outside ...'."""
+    """The library's message with this command's option names: 'optimize: wrist_torque_max_Nm: -1 N m is ...' ->
+    '--wrist-torque-max: -1 N m is ...', 'objective carry: ...' -> '--objective carry: ...'."""
     for argument, option in OPTION_OF.items():
-        prefix = f"optimize: {argument}: "
-        if message.startswith(prefix):
-            return option + ": " + message.removeprefix(prefix)
-    return message
+        message = re.sub(rf"\b{argument}\b", option, message)
+    message = re.sub(r"\bobjective (head-speed|min-wrist-effort|carry)\b", r"--objective \1", message)
+    for word in WORD_OPTIONS:
+        message = re.sub(rf"^{word}\b", f"--{word}", message)
+    return message.removeprefix("optimize: ") if message.startswith("optimize: --") else message
 
 
 def register(group: click.Group) -> None:
