@@ -753,29 +753,9 @@ def optimize(
     resolved = resolve_params(params, preset)
     if model is not None and model != resolved.model:
         raise ParameterError(f"model {model}: the parameters are for the {resolved.model!r} model")
-    if objective == "carry":
-        from golfswing.analysis.optimal_carry import optimize_carry
-
-        if target_head_speed_m_s is not None:
-            raise ParameterError("target_head_speed_m_s: only used by objective min-wrist-effort")
-        return optimize_carry(
-            resolved,
-            wrist_torque_max_Nm=wrist_torque_max_Nm,
-            criterion=criterion,
-            ball_position_m=ball_position_m,
-            shoulder=shoulder,
-            shoulder_torque_max_Nm=shoulder_torque_max_Nm,
-            shoulder_power_max_W=shoulder_power_max_W,
-            mesh_tolerance=mesh_tolerance,
-            baseline=baseline,
-            progress=progress,
-        )
-    return optimize_swing(
-        resolved,
+    shared = dict(
         wrist_torque_max_Nm=wrist_torque_max_Nm,
         criterion=criterion,
-        objective=objective,
-        target_head_speed_m_s=target_head_speed_m_s,
         ball_position_m=ball_position_m,
         shoulder=shoulder,
         shoulder_torque_max_Nm=shoulder_torque_max_Nm,
@@ -783,8 +763,16 @@ def optimize(
         mesh_tolerance=mesh_tolerance,
         baseline=baseline,
         progress=progress,
-        n_modes=n_modes,
     )
+    if objective == "carry":
+        from golfswing.analysis.optimal_carry import optimize_carry
+
+        if target_head_speed_m_s is not None:
+            raise ParameterError("target_head_speed_m_s: only used by objective min-wrist-effort")
+        return optimize_carry(resolved, **shared)  # type: ignore[arg-type]
+    return optimize_swing(
+        resolved, objective=objective, target_head_speed_m_s=target_head_speed_m_s, n_modes=n_modes, **shared
+    )  # type: ignore[arg-type]
 
 
 __all__ = [
