@@ -59,3 +59,10 @@ def stop_pool(pool: object) -> None:
     # join the pool's manager thread too: left running, its exit hook writes to a closed pipe at
     # interpreter shutdown and prints a traceback after Ctrl-C
     pool.shutdown(wait=True)  # type: ignore[attr-defined]
+    # and forget its wake-up pipe: while a traceback still holds the pool, the interpreter's exit hook
+    # (concurrent.futures.process._python_exit) would write to that closed pipe (Python 3.11)
+    from concurrent.futures import process as futures_process
+
+    thread = getattr(pool, "_executor_manager_thread", None)
+    if thread is not None:
+        futures_process._threads_wakeups.pop(thread, None)  # type: ignore[attr-defined]
