@@ -112,20 +112,26 @@ def test_stiff_shaft_converges_to_the_rigid_model(driver):
     assert isinstance(RigidDoublePendulum(driver.rigid_equivalent()), RigidDoublePendulum)
 
 
-def test_the_two_rigid_equivalents_agree_and_start_from_the_flexible_state(driver):
-    from golfswing.params.equivalent import rigid_equivalent
-
-    moving = driver.with_changes(setup={"arm_rate_rad_s": 1.5, "wrist_rate_rad_s": -0.7, "arm_angle_deg": 200.0})
-    # the studies' lumped club (parallel-axis sums) and FlexibleParams' (assemble_club): one club, one set-up
-    lumped, assembled = rigid_equivalent(moving), moving.rigid_equivalent()
-    assert lumped.arm == assembled.arm
-    for key in ("mass_kg", "length_m", "com_from_wrist_m", "inertia_about_com_kg_m2", "head_mass_kg"):
-        assert getattr(lumped.club, key) == pytest.approx(getattr(assembled.club, key), rel=1e-12), key
-    flexible = moving.setup
-    for setup in (lumped.setup, assembled.setup):
-        for key in ("plane_inclination_deg", "gravity_m_s2", "arm_angle_deg", "wrist_angle_deg", "shoulder_torque"):
-            assert getattr(setup, key) == getattr(flexible, key), key
-        assert (setup.arm_rate_rad_s, setup.wrist_rate_rad_s) == (1.5, -0.7)
+def test_the_rigid_equivalent_starts_from_the_flexible_state_with_its_criterion(driver):
+    moving = driver.with_changes(
+        setup={"arm_rate_rad_s": 1.5, "wrist_rate_rad_s": -0.7, "arm_angle_deg": 200.0, "impact_criterion": "vertical"}
+    )
+    rigid = moving.rigid_equivalent()
+    assert rigid.arm.mass_kg == moving.arm.mass_kg and rigid.arm.length_m == moving.arm.length_m
+    assert rigid.club.head_mass_kg == moving.head.mass_kg
+    # the club's mass is the grip's, the shaft's and the head's; its length runs to the head's centre
+    assert rigid.club.mass_kg == pytest.approx(moving.grip.mass_kg + moving.shaft.mass_kg + moving.head.mass_kg)
+    assert rigid.club.length_m == pytest.approx(moving.grip.length_m + moving.shaft.length_m + moving.head.radius_m)
+    for key in (
+        "plane_inclination_deg",
+        "gravity_m_s2",
+        "arm_angle_deg",
+        "wrist_angle_deg",
+        "shoulder_torque",
+        "impact_criterion",
+    ):
+        assert getattr(rigid.setup, key) == getattr(moving.setup, key), key
+    assert (rigid.setup.arm_rate_rad_s, rigid.setup.wrist_rate_rad_s) == (1.5, -0.7)
 
 
 def test_halving_the_tolerance_moves_head_speed_less_than_1e_4(driver):

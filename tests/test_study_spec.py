@@ -14,7 +14,6 @@ from golfswing.analysis.study.evaluate import evaluate_row
 from golfswing.errors import ParameterError
 from golfswing.models import FlexibleSwingModel, RigidDoublePendulum
 from golfswing.params import load_preset
-from golfswing.params.equivalent import rigid_equivalent
 from golfswing.reproduction.dissertation import load_chapter_data
 
 RIGID_GRID = """
@@ -282,7 +281,7 @@ def test_sweep_row_picks_paw_and_gains_what_chapter2_reports():
 def test_rigid_equivalent_has_the_flexible_clubs_kinetic_energy():
     flexible = load_preset("driver")
     model = FlexibleSwingModel(flexible)
-    rigid = RigidDoublePendulum(rigid_equivalent(flexible))
+    rigid = RigidDoublePendulum(flexible.rigid_equivalent())
     for q, qd in (((1.7, -1.4), (3.0, -2.0)), ((3.2, -0.5), (12.0, 25.0))):
         flex_energy = sum(model.kinetic_energies(np.array([*q, 0.0, 0.0]), np.array([*qd, 0.0, 0.0])).values())
         rigid_energy = sum(rigid.kinetic_energies(np.array(q), np.array(qd)).values())

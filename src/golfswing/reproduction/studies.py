@@ -132,7 +132,7 @@ def run(out_dir: Path, progress: bool = False) -> ChapterReport:
         "The knee (the softest EI within 0.1 % of the fastest) answers 'how stiff is stiff enough' where head "
         "speed keeps rising with EI.",
         "Flexible golfers' wrist timing comes from the Chapter 2 sweep on the rigid club of the same mass "
-        "distribution (params/equivalent.py); wrist-strategy runs the rigid Lampsa driver itself.",
+        "distribution (FlexibleParams.rigid_equivalent()); wrist-strategy runs the rigid Lampsa driver itself.",
     ]
     return report
 

@@ -24,7 +24,7 @@ forces one.  The ``backend`` column says which one computed each row.
 With ``[wrist] action = "sweep"`` each row's wrist action is chosen first:
 the best of ``actions`` (PW, AW, PAW) by the Chapter 2 grid search at torque T
 on the row's rigid parameters (for a flexible club, on its rigid equivalent,
-:func:`golfswing.params.equivalent.rigid_equivalent`), then re-simulated on
+:meth:`golfswing.params.flexible.FlexibleParams.rigid_equivalent`), then re-simulated on
 the study's model.  ``optimal`` is the optimal-control wrist torque within
 |G2| <= T (:func:`golfswing.optimize`, one solve per golfer); other strategies
 plug in with :func:`register_wrist_strategy`.
@@ -348,10 +348,9 @@ register_wrist_strategy("optimal", _optimal_wrist)
 
 
 def _rigid_of(params: ParameterSet) -> ParameterSet:
-    from golfswing.params.equivalent import rigid_equivalent
     from golfswing.params.flexible import FlexibleParams
 
-    return rigid_equivalent(params) if isinstance(params, FlexibleParams) else params
+    return params.rigid_equivalent() if isinstance(params, FlexibleParams) else params
 
 
 def chapter2_choice(
