@@ -39,13 +39,14 @@ from golfswing.api import emulate, scale_golfers, shaft_modes, simulate, sweep
 from golfswing.params.presets import load_preset, preset_names
 from golfswing.robot import RobotConfig, simulate_golfer
 from golfswing.robot.golfers import GOLFERS, robot_params
+from golfswing.simulation.flight import FLIGHT_TOLERANCES
 from golfswing.simulation.integrate import Tolerances
 from golfswing.simulation.normalized import PRECISE
 from golfswing.simulation.result import Impact, SwingResult
 
 DEFAULT_PATH = Path("tests") / "data" / "golden.json"
 FORMAT_VERSION = 1
-KINDS = ("swing", "sweep", "scaling", "modes", "robot")
+KINDS = ("swing", "sweep", "scaling", "modes", "robot", "shot")
 
 # -- the cases -------------------------------------------------------------------------------
 RIGID = "lampsa-driver"
@@ -73,6 +74,12 @@ ROBOT_SEED = 0
 MODE_PRESETS = ("robot-club", "driver")
 N_MODES = 3
 GOLFER_PRESETS = ("golfer-h1", "golfer-h2", "golfer-h3")
+SHOT_PRESETS = ("lampsa-driver", "driver", "robot-club")  # a rigid face, a bent shaft's dynamic loft, the robot's club
+# a launch off the swing models' range: side spin, an aimed push, a quartering wind, thin warm humid air at altitude
+FLIGHT_LAUNCH = {"ball_speed_m_s": 62.0, "launch_deg": 14.0, "spin_rpm": 3200.0}
+FLIGHT_AIM = {"launch_direction_deg": 2.0, "spin_axis_deg": -6.0}
+FLIGHT_AIR = {"temperature_c": 28.0, "relative_humidity": 0.6, "altitude_m": 1600.0, "wind_m_s": 4.0}
+FLIGHT_WIND_FROM_DEG = 135.0
 
 
 DEFAULT_TOLERANCES = Tolerances()
@@ -88,6 +95,7 @@ class Settings:
     """
 
     tolerances: Tolerances = DEFAULT_TOLERANCES  # simulate's default
+    flight_tolerances: Tolerances = FLIGHT_TOLERANCES  # ball_flight's default
     scaling_tolerances: Tolerances = PRECISE  # scale_golfers' default
     sweep_rtol: float = 1e-10  # sweep's default
     robot_start_offset_deg: float = 0.0
@@ -96,6 +104,7 @@ class Settings:
         """Every tolerance divided by ``factor`` (the reference for ``--measure``)."""
         return Settings(
             self.tolerances.tightened(factor),
+            self.flight_tolerances.tightened(factor),
             self.scaling_tolerances.tightened(min(factor, 10.0)),  # DOP853 stops gaining below ~1e-13
             self.sweep_rtol / factor,
             self.robot_start_offset_deg,
@@ -327,6 +336,46 @@ def robot_cases(settings: Settings) -> Iterator[Case]:
             )
 
 
+def _numbers(block: dict[str, Any], prefix: str = "") -> dict[str, float]:
+    """The numeric entries of a ``to_dict`` block, nested blocks flattened with their key as prefix (no flags)."""
+    values: dict[str, float] = {}
+    for key, value in block.items():
+        if isinstance(value, dict):
+            values.update(_numbers(value, f"{prefix}{key}_"))
+        elif isinstance(value, (int, float)) and not isinstance(value, bool):
+            values[f"{prefix}{key}"] = float(value)
+    return values
+
+
+def _flight_values(flight: Any) -> dict[str, float]:
+    block = flight.to_dict()
+    del block["launch"]  # the launch is the input (or the strike's, already counted)
+    return _numbers(block)
+
+
+def shot_cases(settings: Settings) -> Iterator[Case]:
+    """The NW swing's shot of a rigid, a flexible and the robot's club (face at impact, launch, flight, bounce
+    and roll), and one flight with side spin, wind and thin air at altitude."""
+    from golfswing.analysis.impact import swing_face
+    from golfswing.params.shot import Air, Ball, Ground
+    from golfswing.simulation.flight import simulate_flight
+    from golfswing.simulation.shot import simulate_shot
+
+    for preset in SHOT_PRESETS:
+        swing = simulate(preset=preset, tolerances=settings.tolerances)
+        result = simulate_shot(swing, swing_face(swing), Ball(), Air(), Ground(), settings.flight_tolerances)
+        values = {**_numbers(result.strike.to_dict()), **_numbers(result.geometry.to_dict(), "impact_")}
+        values.update(_flight_values(result.flight))
+        family = load_preset(preset).model
+        yield Case(f"shot/{preset}/NW", "shot", family, preset, "shot(preset), the face of the preset", values)
+    from golfswing.params.shot import Launch
+
+    air = Air(**FLIGHT_AIR, wind_direction_deg=FLIGHT_WIND_FROM_DEG)
+    flight = simulate_flight(Launch(**FLIGHT_LAUNCH, **FLIGHT_AIM), Ball(), air, Ground(), settings.flight_tolerances)
+    setup = f"ball_flight({FLIGHT_LAUNCH}, {FLIGHT_AIM}, air {FLIGHT_AIR}, wind from {FLIGHT_WIND_FROM_DEG:g} deg)"
+    yield Case("shot/flight/side-spin-wind-altitude", "shot", "ball", None, setup, _flight_values(flight))
+
+
 _DEDICATED_FAMILIES = ("rigid", "normalized", "flexible")  # the groups above cover their presets
 
 
@@ -349,6 +398,7 @@ GROUPS: tuple[Callable[[Settings], Iterator[Case]], ...] = (
     mode_cases,
     robot_cases,
     family_cases,
+    shot_cases,
 )
 
 
@@ -410,7 +460,10 @@ TOLERANCES: dict[str, Tolerance] = {
     "tracking": Tolerance(5e-8, 0.0, "robot tracking errors, rms and max (rad, rad/s); 1.4e-8 relative"),
     # roots of eq 3-29 found to 1e-14 (brentq); nothing to tighten, exact on recomputation
     "mode": Tolerance(1e-11, 0.0, "shaft mode frequencies, eigenvalues, tip values and slopes"),
-    "count": Tolerance(0.0, 0.0, "number of swings in a grid, exact"),
+    "count": Tolerance(0.0, 0.0, "number of swings in a grid, of bounces; exact"),
+    "spin": Tolerance(1e-8, 0.0, "ball spin at launch (rpm)"),
+    "distance": Tolerance(1e-8, 1e-9, "carry, total, apex, lateral and roll of a ball's flight (m); floor 1e-9 m"),
+    "air": Tolerance(1e-12, 0.0, "the air's density, viscosity, pressure and temperature (closed forms)"),
 }
 
 _EVENT_PREFIXES = ("natural_release", "release", "wrist_torque_on", "wrist_torque_off", "stopper")
@@ -421,8 +474,12 @@ def quantity_type(kind: str, quantity: str) -> str:
     """The :data:`TOLERANCES` key of ``quantity`` in a case of ``kind``; KeyError if it has none."""
     if kind == "modes":
         return "mode"
-    if quantity == "grid_rows":
+    if quantity in ("grid_rows", "bounces"):
         return "count"
+    if kind == "shot":
+        shot_type = _shot_quantity_type(quantity)
+        if shot_type is not None:
+            return shot_type
     if quantity.startswith("tracking_"):
         return "tracking"
     event = quantity.startswith(_EVENT_PREFIXES)
@@ -445,6 +502,19 @@ def quantity_type(kind: str, quantity: str) -> str:
     if quantity in _RATIOS:
         return "ratio"
     raise KeyError(f"golden quantity {quantity!r} ({kind}) has no tolerance type: add it to quantity_type")
+
+
+def _shot_quantity_type(quantity: str) -> str | None:
+    """The types only a shot has (its angles, times and speeds are typed as a swing's)."""
+    if quantity.startswith("air_"):
+        return "air"
+    if quantity in ("smash_factor", "restitution"):
+        return "ratio"
+    if quantity.endswith("_rpm"):
+        return "spin"
+    if quantity.endswith("_m"):
+        return "distance"
+    return None
 
 
 def tolerance_of(kind: str, quantity: str) -> Tolerance:

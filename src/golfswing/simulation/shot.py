@@ -7,7 +7,8 @@ from typing import TYPE_CHECKING, Any
 
 from golfswing.analysis.impact import ImpactGeometry, Strike, impact_geometry, strike, swing_face
 from golfswing.params.shot import Air, Ball, ClubFace, Ground
-from golfswing.simulation.flight import FlightResult, format_summary, simulate_flight
+from golfswing.simulation.flight import FLIGHT_TOLERANCES, FlightResult, format_summary, simulate_flight
+from golfswing.simulation.integrate import Tolerances
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -103,10 +104,12 @@ def simulate_shot(
     ball: Ball = Ball(),
     air: Air = Air(),
     ground: Ground = Ground(),
+    tolerances: Tolerances = FLIGHT_TOLERANCES,
 ) -> ShotResult:
-    """Carry ``swing`` through impact into the flight (face: the club's ``[face]`` unless given)."""
+    """Carry ``swing`` through impact into the flight (face: the club's ``[face]`` unless given; the flight
+    integrated to ``tolerances``)."""
     face = face or swing_face(swing)
     geometry = impact_geometry(swing, face)
     struck = strike(geometry, face, ball, swing.model.head_mass)
-    flight = simulate_flight(struck.launch, ball, air, ground)
+    flight = simulate_flight(struck.launch, ball, air, ground, tolerances)
     return ShotResult(swing, face, geometry, struck, flight)
