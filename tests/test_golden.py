@@ -165,3 +165,13 @@ def test_the_command_checks_writes_and_reports(tmp_path, recorded, capsys):
     error = capsys.readouterr().err
     assert error.startswith("error: golden file ")
     assert error.rstrip().endswith("not found (write it with python -m golfswing.reproduction.golden --write)")
+
+
+def test_every_preset_with_a_face_table_has_a_golden_shot():
+    import tomllib
+
+    from golfswing.params.presets import preset_path
+
+    faced = {name for name in preset_names() if "face" in tomllib.loads(preset_path(name).read_text())}
+    assert faced, "no preset has a [face] table: the check would be empty"
+    assert faced - set(golden.SHOT_PRESETS) == set()

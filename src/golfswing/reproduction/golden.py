@@ -74,7 +74,8 @@ ROBOT_SEED = 0
 MODE_PRESETS = ("robot-club", "driver")
 N_MODES = 3
 GOLFER_PRESETS = ("golfer-h1", "golfer-h2", "golfer-h3")
-SHOT_PRESETS = ("lampsa-driver", "driver", "robot-club")  # a rigid face, a bent shaft's dynamic loft, the robot's club
+# every preset with a [face] table, and robot-club for the default face
+SHOT_PRESETS = ("lampsa-driver", "driver", "subject-a", "subject-b", "robot-club")
 # a launch off the swing models' range: side spin, an aimed push, a quartering wind, thin warm humid air at altitude
 FLIGHT_LAUNCH = {"ball_speed_m_s": 62.0, "launch_deg": 14.0, "spin_rpm": 3200.0}
 FLIGHT_AIM = {"launch_direction_deg": 2.0, "spin_axis_deg": -6.0}
