@@ -46,7 +46,7 @@ from golfswing.simulation.result import Impact, SwingResult
 
 DEFAULT_PATH = Path("tests") / "data" / "golden.json"
 FORMAT_VERSION = 1
-KINDS = ("swing", "sweep", "scaling", "modes", "robot", "shot")
+KINDS = ("swing", "sweep", "scaling", "modes", "robot", "shot", "optimum")
 
 # -- the cases -------------------------------------------------------------------------------
 RIGID = "lampsa-driver"
@@ -97,6 +97,7 @@ class Settings:
 
     tolerances: Tolerances = DEFAULT_TOLERANCES  # simulate's default
     flight_tolerances: Tolerances = FLIGHT_TOLERANCES  # ball_flight's default
+    mesh_tolerance: float = 1e-5  # optimize's default
     scaling_tolerances: Tolerances = PRECISE  # scale_golfers' default
     sweep_rtol: float = 1e-10  # sweep's default
     robot_start_offset_deg: float = 0.0
@@ -106,6 +107,7 @@ class Settings:
         return Settings(
             self.tolerances.tightened(factor),
             self.flight_tolerances.tightened(factor),
+            self.mesh_tolerance / factor,
             self.scaling_tolerances.tightened(min(factor, 10.0)),  # DOP853 stops gaining below ~1e-13
             self.sweep_rtol / factor,
             self.robot_start_offset_deg,
@@ -377,6 +379,29 @@ def shot_cases(settings: Settings) -> Iterator[Case]:
     yield Case("shot/flight/side-spin-wind-altitude", "shot", "ball", None, setup, _flight_values(flight))
 
 
+def optimum_cases(settings: Settings) -> Iterator[Case]:
+    """The optimal wrist torque of lampsa-driver at T = 15 N m under both criteria (no grid baseline): the
+    optimum, where its phases switch, and its re-simulation."""
+    from golfswing.api import optimize
+
+    for criterion in CRITERIA:
+        result = optimize(
+            preset=RIGID,
+            wrist_torque_max_Nm=CHAPTER2_T_NM,
+            criterion=criterion,
+            baseline=False,
+            mesh_tolerance=settings.mesh_tolerance,
+        )
+        d = result.to_dict()
+        values = _numbers(d["optimum"], "optimum_")
+        for k, phase in enumerate(d["phases"]):
+            values[f"phase_{k}_end_arm_angle_deg"] = float(phase["end_arm_angle_deg"])
+            values[f"phase_{k}_wrist_torque_Nm"] = float(phase["wrist_torque_Nm"])
+        values["resimulated_head_speed_m_s"] = float(d["verification"]["resimulated_head_speed_m_s"])
+        setup = f"optimize(wrist_torque_max_Nm=15, criterion={criterion!r}, baseline=False)"
+        yield Case(f"optimum/{RIGID}/T15/{criterion}", "optimum", "rigid", RIGID, setup, values)
+
+
 _DEDICATED_FAMILIES = ("rigid", "normalized", "flexible")  # the groups above cover their presets
 
 
@@ -400,6 +425,7 @@ GROUPS: tuple[Callable[[Settings], Iterator[Case]], ...] = (
     robot_cases,
     family_cases,
     shot_cases,
+    optimum_cases,
 )
 
 
@@ -465,6 +491,7 @@ TOLERANCES: dict[str, Tolerance] = {
     "spin": Tolerance(1e-8, 0.0, "ball spin at launch (rpm)"),
     "distance": Tolerance(1e-8, 1e-9, "carry, total, apex, lateral and roll of a ball's flight (m); floor 1e-9 m"),
     "air": Tolerance(1e-12, 0.0, "the air's density, viscosity, pressure and temperature (closed forms)"),
+    "optimum": Tolerance(1e-7, 1e-7, "the optimizer's answers (its mesh settled to 1e-5; floor 1e-7 in their units)"),
 }
 
 _EVENT_PREFIXES = ("natural_release", "release", "wrist_torque_on", "wrist_torque_off", "stopper")
@@ -475,6 +502,8 @@ def quantity_type(kind: str, quantity: str) -> str:
     """The :data:`TOLERANCES` key of ``quantity`` in a case of ``kind``; KeyError if it has none."""
     if kind == "modes":
         return "mode"
+    if kind == "optimum":
+        return "optimum"
     if quantity in ("grid_rows", "bounces"):
         return "count"
     if kind == "shot":
