@@ -46,7 +46,7 @@ from golfswing.simulation.result import Impact, SwingResult
 
 DEFAULT_PATH = Path("tests") / "data" / "golden.json"
 FORMAT_VERSION = 1
-KINDS = ("swing", "sweep", "scaling", "modes", "robot", "shot", "optimum")
+KINDS = ("swing", "sweep", "scaling", "modes", "robot", "shot", "optimum", "capture")
 
 # -- the cases -------------------------------------------------------------------------------
 RIGID = "lampsa-driver"
@@ -81,6 +81,12 @@ FLIGHT_LAUNCH = {"ball_speed_m_s": 62.0, "launch_deg": 14.0, "spin_rpm": 3200.0}
 FLIGHT_AIM = {"launch_direction_deg": 2.0, "spin_axis_deg": -6.0}
 FLIGHT_AIR = {"temperature_c": 28.0, "relative_humidity": 0.6, "altitude_m": 1600.0, "wind_m_s": 4.0}
 FLIGHT_WIND_FROM_DEG = 135.0
+# a recording as tests/test_capture.py makes them: the driver on a 57 deg plane, 250 Hz, 1 mm noise, two gaps
+CAPTURE_PLANE_DEG = 57.0
+CAPTURE_SHOULDER = "ramp:110:0.110"
+CAPTURE_RECORDING = {"rate_hz": 250.0, "noise_mm": 1.0, "seed": 3}
+CAPTURE_GAPS = (("CLUB_HEAD", 0.6, 0.012), ("LWRB", 1.25, 0.016))
+CAPTURE_BODY = {"body_mass_kg": 64.0, "height_m": 1.68, "sex": "female"}
 
 
 DEFAULT_TOLERANCES = Tolerances()
@@ -402,6 +408,30 @@ def optimum_cases(settings: Settings) -> Iterator[Case]:
         yield Case(f"optimum/{RIGID}/T15/{criterion}", "optimum", "rigid", RIGID, setup, values)
 
 
+def capture_cases(settings: Settings) -> Iterator[Case]:
+    """A synthetic Plug-in Gait recording (TRC) of a lampsa-driver swing through the motion-capture pipeline:
+    filter cut-offs, plane, top, impact, inverse-dynamics torques and the replay."""
+    import tempfile
+
+    from golfswing.analysis.capture import analyse_capture, write_trc
+    from golfswing.analysis.capture.synthetic import synthetic_recording
+
+    params = load_preset(RIGID).with_changes(setup={"plane_inclination_deg": CAPTURE_PLANE_DEG})
+    swing = simulate(params, shoulder=CAPTURE_SHOULDER, tolerances=settings.tolerances)
+    data, _ = synthetic_recording(swing, gaps=CAPTURE_GAPS, **CAPTURE_RECORDING)  # type: ignore[arg-type]
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "swing.trc"
+        write_trc(path, data)
+        values = _numbers(analyse_capture(path, params=params).to_dict())
+        # the arm scaled from body size by de Leva's female table (no replay: the torques are the point)
+        scaled = analyse_capture(path, params=params, replay=False, **CAPTURE_BODY)  # type: ignore[arg-type]
+        scaled_values = _numbers(scaled.to_dict())
+    setup = f"synthetic_recording({CAPTURE_RECORDING}, gaps), TRC, analyse_capture; shoulder {CAPTURE_SHOULDER}"
+    yield Case(f"capture/{RIGID}/plug-in-gait-trc", "capture", "rigid", RIGID, setup, values)
+    setup = f"{setup}; arm from {CAPTURE_BODY}, no replay"
+    yield Case(f"capture/{RIGID}/plug-in-gait-trc-de-leva", "capture", "rigid", RIGID, setup, scaled_values)
+
+
 _DEDICATED_FAMILIES = ("rigid", "normalized", "flexible")  # the groups above cover their presets
 
 
@@ -426,6 +456,7 @@ GROUPS: tuple[Callable[[Settings], Iterator[Case]], ...] = (
     family_cases,
     shot_cases,
     optimum_cases,
+    capture_cases,
 )
 
 
@@ -492,6 +523,8 @@ TOLERANCES: dict[str, Tolerance] = {
     "distance": Tolerance(1e-8, 1e-9, "carry, total, apex, lateral and roll of a ball's flight (m); floor 1e-9 m"),
     "air": Tolerance(1e-12, 0.0, "the air's density, viscosity, pressure and temperature (closed forms)"),
     "optimum": Tolerance(1e-7, 1e-7, "the optimizer's answers (its mesh settled to 1e-5; floor 1e-7 in their units)"),
+    # differentiated marker positions amplify the swing's integration error: 4.9e-7 relative (peak wrist power)
+    "capture": Tolerance(3e-6, 1e-6, "the motion-capture pipeline's results; floor 1e-6 in their units"),
 }
 
 _EVENT_PREFIXES = ("natural_release", "release", "wrist_torque_on", "wrist_torque_off", "stopper")
@@ -502,8 +535,8 @@ def quantity_type(kind: str, quantity: str) -> str:
     """The :data:`TOLERANCES` key of ``quantity`` in a case of ``kind``; KeyError if it has none."""
     if kind == "modes":
         return "mode"
-    if kind == "optimum":
-        return "optimum"
+    if kind in ("optimum", "capture"):
+        return kind
     if quantity in ("grid_rows", "bounces"):
         return "count"
     if kind == "shot":
