@@ -87,6 +87,7 @@ CAPTURE_SHOULDER = "ramp:110:0.110"
 CAPTURE_RECORDING = {"rate_hz": 250.0, "noise_mm": 1.0, "seed": 3}
 CAPTURE_GAPS = (("CLUB_HEAD", 0.6, 0.012), ("LWRB", 1.25, 0.016))
 CAPTURE_BODY = {"body_mass_kg": 64.0, "height_m": 1.68, "sex": "female"}
+DE_LEVA_BODIES = {"male": (82.0, 1.83), "female": (64.0, 1.68)}  # (kg, m)
 
 
 DEFAULT_TOLERANCES = Tolerances()
@@ -414,6 +415,7 @@ def capture_cases(settings: Settings) -> Iterator[Case]:
     import tempfile
 
     from golfswing.analysis.capture import analyse_capture, write_trc
+    from golfswing.analysis.capture.inverse import de_leva_arms
     from golfswing.analysis.capture.synthetic import synthetic_recording
 
     params = load_preset(RIGID).with_changes(setup={"plane_inclination_deg": CAPTURE_PLANE_DEG})
@@ -426,6 +428,8 @@ def capture_cases(settings: Settings) -> Iterator[Case]:
         # the arm scaled from body size by de Leva's female table (no replay: the torques are the point)
         scaled = analyse_capture(path, params=params, replay=False, **CAPTURE_BODY)  # type: ignore[arg-type]
         scaled_values = _numbers(scaled.to_dict())
+    for sex, (mass_kg, height_m) in DE_LEVA_BODIES.items():  # both of de Leva's tables, on their own
+        scaled_values.update(_numbers(de_leva_arms(mass_kg, height_m, sex), f"de_leva_{sex}_arm_"))  # type: ignore[arg-type]
     setup = f"synthetic_recording({CAPTURE_RECORDING}, gaps), TRC, analyse_capture; shoulder {CAPTURE_SHOULDER}"
     yield Case(f"capture/{RIGID}/plug-in-gait-trc", "capture", "rigid", RIGID, setup, values)
     setup = f"{setup}; arm from {CAPTURE_BODY}, no replay"
