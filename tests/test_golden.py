@@ -159,7 +159,9 @@ def test_the_command_checks_writes_and_reports(tmp_path, recorded, capsys):
     written = tmp_path / "sub" / "written.json"
     assert golden.main(["--write", str(written)]) == 0
     assert golden.main(["--check", str(written)]) == 0
-    assert "all 1" in capsys.readouterr().out.splitlines()[-1]
+    n_values = sum(len(case["values"]) for case in recorded["cases"].values())
+    last = capsys.readouterr().out.splitlines()[-1]
+    assert last.startswith(f"all {n_values} golden values of {len(recorded['cases'])} cases within tolerance")
     assert set(golden.load(written)["cases"]) == set(recorded["cases"])
     assert golden.main(["--check", str(tmp_path / "none.json")]) == 2
     error = capsys.readouterr().err

@@ -46,7 +46,7 @@ from golfswing.simulation.result import Impact, SwingResult
 
 DEFAULT_PATH = Path("tests") / "data" / "golden.json"
 FORMAT_VERSION = 1
-KINDS = ("swing", "sweep", "scaling", "modes", "robot", "shot", "optimum", "capture")
+KINDS = ("swing", "sweep", "scaling", "modes", "robot", "shot", "optimum", "capture", "study")
 
 # -- the cases -------------------------------------------------------------------------------
 RIGID = "lampsa-driver"
@@ -88,6 +88,8 @@ CAPTURE_RECORDING = {"rate_hz": 250.0, "noise_mm": 1.0, "seed": 3}
 CAPTURE_GAPS = (("CLUB_HEAD", 0.6, 0.012), ("LWRB", 1.25, 0.016))
 CAPTURE_BODY = {"body_mass_kg": 64.0, "height_m": 1.68, "sex": "female"}
 DE_LEVA_BODIES = {"male": (82.0, 1.83), "female": (64.0, 1.68)}  # (kg, m)
+STUDY_SAMPLES = {"shaft-fitting": 2, "wrist-strategy": 4}  # the first draws of each shipped study
+_STUDY_SKIPPED = ("row", "golfer", "balance_residual_J")  # the row's numbering; an invariant checked elsewhere
 
 
 DEFAULT_TOLERANCES = Tolerances()
@@ -105,6 +107,7 @@ class Settings:
     tolerances: Tolerances = DEFAULT_TOLERANCES  # simulate's default
     flight_tolerances: Tolerances = FLIGHT_TOLERANCES  # ball_flight's default
     mesh_tolerance: float = 1e-5  # optimize's default
+    study_rtol: float = 1e-10  # a study spec's default
     scaling_tolerances: Tolerances = PRECISE  # scale_golfers' default
     sweep_rtol: float = 1e-10  # sweep's default
     robot_start_offset_deg: float = 0.0
@@ -115,6 +118,7 @@ class Settings:
             self.tolerances.tightened(factor),
             self.flight_tolerances.tightened(factor),
             self.mesh_tolerance / factor,
+            self.study_rtol / factor,
             self.scaling_tolerances.tightened(min(factor, 10.0)),  # DOP853 stops gaining below ~1e-13
             self.sweep_rtol / factor,
             self.robot_start_offset_deg,
@@ -436,6 +440,44 @@ def capture_cases(settings: Settings) -> Iterator[Case]:
     yield Case(f"capture/{RIGID}/plug-in-gait-trc-de-leva", "capture", "rigid", RIGID, setup, scaled_values)
 
 
+def study_cases(settings: Settings) -> Iterator[Case]:
+    """The first rows of each shipped study (one local worker): every golfer's drawn factors and outputs."""
+    import tempfile
+
+    from golfswing.analysis.study import run_study
+    from golfswing.analysis.study.spec import load_spec
+
+    for name, rows in STUDY_SAMPLES.items():
+        spec = dataclasses.replace(load_spec(name), rtol=settings.study_rtol)
+        with tempfile.TemporaryDirectory() as folder:
+            table = run_study(spec, Path(folder) / "out", workers=1, sample=rows).to_pandas()
+        values: dict[str, float] = {}
+        for index, row in table.iterrows():
+            for column, value in row.items():
+                if column in _STUDY_SKIPPED or not isinstance(value, (int, float)) or math.isnan(value):
+                    continue
+                values[f"row_{index}_{column}"] = float(value)
+        setup = f"run_study({name!r}, sample={rows}, workers=1)"
+        yield Case(f"study/{name}", "study", spec.model, spec.base, setup, values)
+
+
+def _study_quantity_type(quantity: str) -> str:
+    """A study column's type: its drawn factors exact, its outputs typed as a swing's or a shot's."""
+    column = quantity.split("_", 2)[2]  # row_<i>_<column>
+    if "." in column:
+        return "draw"
+    if "gain_over_NW" in column:
+        return "ratio"
+    if column == "tip_deflection_m" or column.endswith("_J"):
+        return "study_energy"
+    shot_type = _shot_quantity_type(column)
+    if column in ("release_deg", "onset_deg", "termination_deg"):
+        return "count"  # whole degrees of the Chapter 2 grid
+    if shot_type == "distance" and column != "ball_position_m":
+        return shot_type
+    return quantity_type("swing", column)
+
+
 _DEDICATED_FAMILIES = ("rigid", "normalized", "flexible")  # the groups above cover their presets
 
 
@@ -461,6 +503,7 @@ GROUPS: tuple[Callable[[Settings], Iterator[Case]], ...] = (
     shot_cases,
     optimum_cases,
     capture_cases,
+    study_cases,
 )
 
 
@@ -527,6 +570,9 @@ TOLERANCES: dict[str, Tolerance] = {
     "distance": Tolerance(1e-8, 1e-9, "carry, total, apex, lateral and roll of a ball's flight (m); floor 1e-9 m"),
     "air": Tolerance(1e-12, 0.0, "the air's density, viscosity, pressure and temperature (closed forms)"),
     "optimum": Tolerance(1e-7, 1e-7, "the optimizer's answers (its mesh settled to 1e-5; floor 1e-7 in their units)"),
+    "draw": Tolerance(1e-12, 0.0, "a study's drawn factors (seeded draws, exact but for roundoff)"),
+    # the compiled flexible kernel's dissipated energy and tip deflection: 9e-8 relative (shaft-fitting rows)
+    "study_energy": Tolerance(5e-7, 1e-10, "a study's works, energies (J) and tip deflections (m); floor 1e-10"),
     # differentiated marker positions amplify the swing's integration error: 4.9e-7 relative (peak wrist power)
     "capture": Tolerance(3e-6, 1e-6, "the motion-capture pipeline's results; floor 1e-6 in their units"),
 }
@@ -541,6 +587,8 @@ def quantity_type(kind: str, quantity: str) -> str:
         return "mode"
     if kind in ("optimum", "capture"):
         return kind
+    if kind == "study":
+        return _study_quantity_type(quantity)
     if quantity in ("grid_rows", "bounces"):
         return "count"
     if kind == "shot":
