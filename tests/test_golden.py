@@ -105,8 +105,7 @@ def test_tolerances_hold_against_tighter_numerics_and_a_nudged_robot(recorded):
     tight = golden.compute(golden.Settings().tightened(100.0))
     moved = golden.compare(recorded, tight)
     assert not moved, golden.report_moved(moved)
-    nudged = golden.compute(golden.Settings(robot_start_offset_deg=1e-11))
-    robot_only = {name: case for name, case in nudged.items() if case.kind == "robot"}
+    robot_only = golden.compute(golden.Settings(robot_start_offset_deg=1e-11), groups=(golden.robot_cases,))
     moved = [m for m in golden.compare(recorded, robot_only) if m.quantity != golden.WHOLE_CASE]
     assert not moved, golden.report_moved(moved)
     # the nudge is seen (the robot's arm angle moves with it), so the probe probes something

@@ -507,10 +507,12 @@ GROUPS: tuple[Callable[[Settings], Iterator[Case]], ...] = (
 )
 
 
-def compute(settings: Settings = Settings()) -> dict[str, Case]:
-    """Every golden case, by name."""
+def compute(
+    settings: Settings = Settings(), groups: tuple[Callable[[Settings], Iterator[Case]], ...] = GROUPS
+) -> dict[str, Case]:
+    """Every golden case of ``groups`` (default all), by name."""
     cases: dict[str, Case] = {}
-    for group in GROUPS:
+    for group in groups:
         for case in group(settings):
             if case.name in cases:
                 raise ValueError(f"golden case {case.name!r} defined twice")
@@ -767,7 +769,7 @@ def measure(factor: float = 100.0, robot_offset_deg: float = 1e-11) -> str:
     ``robot_offset_deg`` off), per quantity type, against its tolerance."""
     default = compute()
     tight = compute(Settings().tightened(factor))
-    nudged = compute(Settings(robot_start_offset_deg=robot_offset_deg))
+    nudged = compute(Settings(robot_start_offset_deg=robot_offset_deg), groups=(robot_cases,))
     worst: dict[str, tuple[float, float, float, str]] = {}
     count: dict[str, int] = {}
     for name, case in default.items():
@@ -776,6 +778,8 @@ def measure(factor: float = 100.0, robot_offset_deg: float = 1e-11) -> str:
             tolerance = TOLERANCES[qtype]
             count[qtype] = count.get(qtype, 0) + 1
             for other in (tight, nudged):
+                if name not in other:
+                    continue  # the nudge probes the robot's cases only
                 ref = other[name].values[quantity]
                 usage = tolerance.usage(ref, value)
                 relative = abs(value - ref) / abs(ref) if ref else (0.0 if value == ref else math.inf)
