@@ -662,7 +662,7 @@ def optimize(
     preset: str | None = None,
     model: str | None = None,
     wrist_torque_max_Nm: float = 15.0,
-    criterion: Literal["maximum", "vertical"] = "maximum",
+    criterion: Literal["maximum", "vertical", "stance-center"] = "maximum",
     objective: Literal["head-speed", "min-wrist-effort", "carry"] = "head-speed",
     target_head_speed_m_s: float | None = None,
     ball_position_m: float | None = None,
@@ -698,7 +698,9 @@ def optimize(
     wrist_torque_max_Nm
         T, the bound on the golfer's wrist torque in both directions (N m).
     criterion
-        Impact by ``"maximum"`` (d v_h/dt = 0, eq 2-5) or ``"vertical"`` (shaft vertical, eq 2-9).
+        Impact by ``"maximum"`` (d v_h/dt = 0, eq 2-5), ``"vertical"`` (shaft vertical, eq 2-9) or
+        ``"stance-center"`` (the head passes X = 0 below the shoulder, Chapter 5; the ball position is then 0, so
+        not with ``ball_position_m``, nor with the carry objective).
     objective
         ``"head-speed"`` (maximize v_h at impact), ``"min-wrist-effort"`` (least integral of G2^2 reaching
         ``target_head_speed_m_s``), ``"carry"`` (the ball's carry, through a surrogate of the impact and flight
@@ -772,6 +774,8 @@ def optimize(
 
         if target_head_speed_m_s is not None:
             raise ParameterError("target_head_speed_m_s: only used by objective min-wrist-effort")
+        if criterion == "stance-center":  # its surrogate and grid are of the maximum and vertical impacts
+            raise ParameterError("objective carry: not solved by the stance-center criterion (maximum or vertical)")
         return optimize_carry(resolved, **shared)  # type: ignore[arg-type]
     return optimize_swing(
         resolved, objective=objective, target_head_speed_m_s=target_head_speed_m_s, n_modes=n_modes, **shared

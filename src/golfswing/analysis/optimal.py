@@ -19,8 +19,10 @@ golf-agnostic transcription of :mod:`golfswing.simulation.collocation`:
   the preset's profile, or a control in [-S, S] with an optional bound on its
   power G1 theta1' <= P;
 - **impact** at the free final time: the maximum criterion (d v_h/dt = 0,
-  eq 2-5) or the vertical one (theta1 + theta2 = 270 deg, eq 2-9), optionally
-  at a prescribed ball position (head X at impact, eq 2-8);
+  eq 2-5), the vertical one (theta1 + theta2 = 270 deg, eq 2-9), optionally
+  at a prescribed ball position (head X at impact, eq 2-8), or the stance
+  centre of Chapter 5 (the head passes X = 0 below the shoulder; see
+  :func:`stance_center_constraints`);
 - **objectives**: v_h at impact (maximized), the wrist effort (integral of
   the golfer's wrist torque squared) for a target v_h; the ball's carry, through a smooth surrogate of the
   impact and flight (:mod:`golfswing.analysis.optimal_carry`).
@@ -64,7 +66,7 @@ Objective = Literal["head-speed", "min-wrist-effort", "carry"]
 #: Internal objectives: the smallest / largest ball position at impact (for the message of an unreachable one).
 RANGE_OBJECTIVES: tuple[str, ...] = ("ball-position-range", "ball-position-range-max")
 OBJECTIVES: tuple[str, ...] = ("head-speed", "min-wrist-effort", "carry")
-CRITERIA: tuple[str, ...] = ("maximum", "vertical")
+CRITERIA: tuple[str, ...] = ("maximum", "vertical", "stance-center")
 
 #: A control within this fraction of T of a bound counts as on the bound when the structure is read.
 BANG_TOLERANCE = 2e-3
@@ -116,6 +118,10 @@ class OptimalSwingProblem:
             raise ValueError("objective 'carry' and the carry surrogate's terms go together")
         if self.ball_position_m is not None and not math.isfinite(self.ball_position_m):
             raise ParameterError(f"ball_position_m: must be a finite distance in m, got {self.ball_position_m!r}")
+        if self.ball_position_m is not None and self.criterion == "stance-center":
+            raise ParameterError(
+                "ball_position_m: the stance-center criterion already puts the ball at X = 0; give one or the other"
+            )
         S, P = self.shoulder_torque_max_Nm, self.shoulder_power_max_W
         if S is not None and not (math.isfinite(S) and S > 0):
             raise ParameterError(f"shoulder_torque_max_Nm: must be a positive number of N m, got {S!r}")
@@ -212,7 +218,13 @@ class SymbolicSwing:
         velocity = eq.head_velocity(q, qd, p)
         functions["head_velocity"] = casadi.Function("head_velocity", [x], [velocity])
         functions["head_speed"] = casadi.Function("head_speed", [x], [velocity[0]])
-        functions["head_x"] = casadi.Function("head_x", [x], [eq.head_position(q, p)[0]])
+        position = eq.head_position(q, p)
+        functions["head_x"] = casadi.Function("head_x", [x], [position[0]])
+        # the head's angle about the shoulder, pi/2 at the stance centre (X = 0 below it), rising as the head
+        # swings down and through; its branch cut (+-pi) lies ahead of the shoulder at its height
+        functions["head_polar_angle"] = casadi.Function(
+            "head_polar_angle", [x], [casadi.atan2(-position[1], -position[0])]
+        )
         functions["club_angle"] = casadi.Function("club_angle", [x], [eq.club_angle(q, p)])
         self.functions = functions
 
@@ -236,6 +248,9 @@ class SymbolicSwing:
 
     def head_x(self, x: Any) -> Any:
         return self.functions["head_x"](x)
+
+    def head_polar_angle(self, x: Any) -> Any:
+        return self.functions["head_polar_angle"](x)
 
     def club_angle(self, x: Any) -> Any:
         return self.functions["club_angle"](x)
@@ -312,12 +327,16 @@ def transcribe(problem: OptimalSwingProblem, structure: Sequence[Arc], degree: i
             # the ordinary path's impact is the first maximum of v_h after the release: with the impact pinned to a
             # ball position the optimum could otherwise pass an earlier maximum on its way there
             path.append(co.PathConstraint("head_speed_rising", sym.head_acceleration_x, 0.0, math.inf))
+        if not locked and problem.criterion == "stance-center":
+            path.append(stance_center_path(sym))
         state_lo = [-math.inf] * (2 * n)
         # with the shoulder a control the lock may end early (a dip of G1 brings the holding torque to -T), so the
         # stopper must hold on every free arc; with the preset's profile a -T arc after the lock cannot reach it
         releases_at_limit = _releases_at_limit(structure, k) and not problem.shoulder_is_control
         if not locked and not releases_at_limit:
             state_lo[WRIST] = stopper  # the stopper: no re-cocking past the initial angle
+        if not locked:
+            state_lo[n + ARM] = ARM_RATE_MIN_RAD_S  # the ordinary path ends a swing whose arm stalls
         running: Callable[[Any, Any, Any], Any] | None = None
         if effort:
             if not locked:
@@ -362,6 +381,8 @@ def transcribe(problem: OptimalSwingProblem, structure: Sequence[Arc], degree: i
                     -T,
                 )
             )
+        if arc.wrist == "locked" and k + 1 < len(structure) and structure[k + 1].wrist == "free":
+            boundary.append(release_not_before_natural(sym, k))
         if arc.ends_at_time_s is not None:
             b = arc.ends_at_time_s
             boundary.append(co.BoundaryConstraint(f"breakpoint_{k}", lambda e, k=k: e.t_end[k], b, b))
@@ -376,6 +397,8 @@ def transcribe(problem: OptimalSwingProblem, structure: Sequence[Arc], degree: i
                 0.0,
             )
         )
+    elif problem.criterion == "stance-center":
+        boundary += stance_center_constraints(sym)
     else:
         boundary.append(
             co.BoundaryConstraint("impact", lambda e: sym.club_angle(e.x_end[-1]) - 1.5 * math.pi, 0.0, 0.0)
@@ -404,6 +427,67 @@ def transcribe(problem: OptimalSwingProblem, structure: Sequence[Arc], degree: i
         boundary=boundary,
         degree=degree,
     )
+
+
+#: The arm keeps at least this rate once the wrist is free (rad/s): the ordinary path stops a swing whose arm
+#: stalls (TorqueTooWeak).  Measured: the robot-club optimum at T = 15 N m by the stance-center criterion braked
+#: the arm with the wrist's reaction after the shoulder trapezoid ended, and its re-simulation stalled at 250.6 deg.
+ARM_RATE_MIN_RAD_S = 0.1
+#: The release comes this share of T past the natural release at least (N m per N m), so that the ordinary path
+#: meets the natural release first (the two events at one instant would race).
+NATURAL_RELEASE_SLACK = 1e-4
+
+
+def release_not_before_natural(sym: SymbolicSwing, k: int) -> co.BoundaryConstraint:
+    """The lock of arc k ends with the golfer holding (holding torque <= 0): no release before the natural one.
+
+    The ordinary path (:class:`golfswing.actuation.schedule.ScheduledWrist`) refuses a release angle before the
+    natural release point (the wrist would have to be pushed open off its stopper, "casting"), so an optimum
+    there could not be verified; every NW, PW, AW and PAW swing releases at or after it.  Measured: without this
+    bound the robot-club optimum at T = 15 N m by the stance-center criterion released at t = 1 ms and spun the
+    club 247 deg about the wrist with the arm at 120-127 deg (32.8 m/s), a swing the ordinary path cannot run.
+    """
+    problem = sym.problem
+    limit = -NATURAL_RELEASE_SLACK * problem.wrist_torque_max_Nm
+    return co.BoundaryConstraint(
+        f"release_not_before_natural_{k}",
+        lambda e: sym.holding_torque(e.x_end[k], e.u_end[k], e.t_end[k]),
+        -math.inf,
+        limit,
+    )
+
+
+#: The head's polar angle about the shoulder (:meth:`SymbolicSwing.head_polar_angle`) at the stance centre (rad).
+STANCE_CENTER_ANGLE = 0.5 * math.pi
+
+
+def stance_center_path(sym: SymbolicSwing) -> co.PathConstraint:
+    """On a free arc the head has not yet reached the stance centre: its polar angle stays <= pi/2.
+
+    The ordinary path's impact by the stance-center criterion is the first time after the release that the
+    head's X rises through 0 (:data:`golfswing.analysis.criteria.CRITERIA`, direction +1, armed once the wrist
+    is free).  The head swings about the shoulder with its polar angle (pi/2 at X = 0 below the shoulder, -pi/2
+    at X = 0 above it) rising from the top of the swing; a swing whose angle passed pi/2 before the final time
+    has met that X = 0 crossing earlier, which this constraint rules out.  Every grid swing released with the
+    head above or behind the stance centre keeps it (measured on lampsa-driver and robot-club: the angle rises
+    monotonically from -151 deg and -124 deg to 90 deg).  The falling crossing of X = 0 above the shoulder
+    (at -pi/2, where the lampsa-driver swing is just after its release) is no impact and is allowed.
+    """
+    return co.PathConstraint(
+        "head_before_stance_center", lambda x, u, t: sym.head_polar_angle(x), -math.inf, STANCE_CENTER_ANGLE
+    )
+
+
+def stance_center_constraints(sym: SymbolicSwing) -> list[co.BoundaryConstraint]:
+    """Impact at the stance centre: the head at X = 0 below the shoulder, moving towards +X (the event's
+    direction); with :func:`stance_center_path` on the free arcs it is the first such crossing."""
+    return [
+        co.BoundaryConstraint("impact", lambda e: sym.head_x(e.x_end[-1]), 0.0, 0.0),
+        co.BoundaryConstraint(
+            "impact_below_shoulder", lambda e: sym.head_polar_angle(e.x_end[-1]), 0.0, STANCE_CENTER_ANGLE
+        ),
+        co.BoundaryConstraint("impact_towards_target", lambda e: sym.head_speed(e.x_end[-1]), 0.0, math.inf),
+    ]
 
 
 def _releases_at_limit(structure: Sequence[Arc], k: int) -> bool:

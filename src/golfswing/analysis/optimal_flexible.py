@@ -253,9 +253,11 @@ def flexible_grid_baseline(
         rows[action] = {**row, "head_speed_m_s": float(swing.head_speed), "ball_position_m": float(swing.ball_position)}
         swings[action] = swing
     best = max(speeds, key=lambda a: speeds[a])
+    modes = getattr(model, "n_modes", None)  # the same grid serves a rigid model's criteria the sweeps lack
     note = (
-        f"Chapter 2 grid (whole degrees) on the flexible model, {model.n_modes} mode(s); "
-        f"{sum(len(c) for c in candidates.values())} swings"
+        f"Chapter 2 grid (whole degrees) on the {model.name} model"
+        + ("" if modes is None else f", {modes} mode(s)")
+        + f"; {sum(len(c) for c in candidates.values())} swings"
     )
     baseline = GridBaseline(speeds, rows, best, swings[best], note=note)
     object.__setattr__(baseline, "_swings", swings)

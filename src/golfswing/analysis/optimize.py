@@ -45,9 +45,20 @@ ACTIONS = ("NW", "PW", "AW", "PAW")
 
 
 def grid_baseline(params: ParameterSet, shoulder: TorqueProfile, torque: float, criterion: str) -> GridBaseline:
-    """The best grid swing of each Chapter 2 action at wrist torque T (rigid model), each re-simulated."""
-    from golfswing.analysis.sweeps import wrist_action_of
+    """The best grid swing of each Chapter 2 action at wrist torque T (rigid model), each re-simulated.
+
+    A criterion the Chapter 2 sweeps do not locate (stance-center) gets the same whole-degree grid run swing by
+    swing on the compiled kernel (:func:`golfswing.analysis.optimal_flexible.flexible_grid_baseline`, which takes
+    any model the kernel runs).
+    """
+    from golfswing.analysis.sweeps import CRITERION_NAMES, wrist_action_of
     from golfswing.api import simulate, sweep
+
+    if criterion not in CRITERION_NAMES:
+        from golfswing.analysis.optimal_flexible import flexible_grid_baseline
+        from golfswing.models import build_model
+
+        return flexible_grid_baseline(build_model(params), shoulder, torque, criterion)
 
     result = sweep(params, actions=ACTIONS, torques=[torque], shoulder=shoulder)
     speeds: dict[str, float] = {}

@@ -39,10 +39,11 @@ from golfswing.models import MODEL_TYPES
 )
 @click.option(
     "--criterion",
-    type=click.Choice(["maximum", "vertical"]),
+    type=click.Choice(["maximum", "vertical", "stance-center"]),
     default="maximum",
     show_default=True,
-    help="Impact: maximum v_h (d v_h/dt = 0, eq 2-5) or the shaft vertical (eq 2-9).",
+    help="Impact: maximum v_h (d v_h/dt = 0, eq 2-5), the shaft vertical (eq 2-9), or the head at X = 0 below "
+    "the shoulder (stance-center, Chapter 5; not with --ball-position-m).",
 )
 @click.option(
     "--objective",
