@@ -57,3 +57,34 @@ def test_optimize_stance_center_with_a_ball_position_exits_2_naming_the_options(
     code, out, err = invoke("optimize", "--criterion", "stance-center", "--ball-position-m", "0.1")
     assert code == 2 and out == ""
     assert "--ball-position-m" in err and "stance-center" in err and "Traceback" not in err
+
+
+def test_the_flexible_transcription_carries_the_stance_center_and_the_ordinary_paths_bounds():
+    """robot-club's own criterion, built (not solved): the polar-angle path constraint on the free arcs, checked
+    between the collocation points too, and the head's angle is pi/2 exactly where the ordinary path's impact is."""
+    from golfswing import load_preset
+    from golfswing.actuation.profiles import parse_torque_spec
+    from golfswing.analysis import optimal as op
+    from golfswing.analysis.optimal_flexible import FlexibleSwingProblem, with_modes
+    from golfswing.models.base import ARM
+    from golfswing.models.flexible import FlexibleSwingModel
+
+    params = with_modes(load_preset("robot-club"), 1)
+    model = FlexibleSwingModel(params)
+    shoulder = parse_torque_spec(params.setup.shoulder_torque)
+    problem = FlexibleSwingProblem(
+        params=params, model=model, shoulder=shoulder, wrist_torque_max_Nm=1.0, criterion="stance-center"
+    )
+    built = problem.transcribed(op.default_structure(4, 4))
+    locked, free = built.phases
+    assert "head_before_stance_center" in [c.name for c in free.path] and free.check_points
+    assert "head_before_stance_center" not in [c.name for c in locked.path]
+    assert free.state_lower[model.n_dof + ARM] == op.ARM_RATE_MIN_RAD_S
+    names = {b.name for b in built.boundary}
+    assert {"impact", "impact_below_shoulder", "impact_towards_target", "release_not_before_natural_0"} <= names
+    nw = simulate(params, criterion="stance-center")
+    n = model.n_dof
+    at_impact = [*nw.impact_state[:n], *nw.impact_state[n : 2 * n]]
+    assert float(problem.symbolic.head_polar_angle(at_impact)) == pytest.approx(0.5 * math.pi, abs=1e-9)
+    q0, qd0 = model.initial_state()
+    assert float(problem.symbolic.head_polar_angle([*q0, *qd0])) < -0.5 * math.pi  # above the shoulder, ahead
