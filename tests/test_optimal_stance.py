@@ -45,6 +45,26 @@ def test_the_re_simulated_impact_is_the_same_crossing_of_the_stance_center(best_
     assert np.diff(angle).min() >= 0.0  # the head swings round monotonically: no X = 0 crossing passed on the way
 
 
+def test_its_switch_from_minus_t_to_plus_t_is_optimal_on_the_ordinary_path_by_that_criterion(best_stance):
+    """Lock, -T, +T as under the maximum criterion; the switch moved by 1 ms either way loses head speed."""
+    from golfswing.actuation.schedule import PiecewiseTorque, ScheduledWrist
+
+    rows = best_stance.phases()
+    assert [(r["wrist"], r["wrist_torque_Nm"] if r["wrist"] == "free" else None) for r in rows] == [
+        ("locked", None),
+        ("free", -T15),
+        ("free", T15),
+    ]
+    wrist, schedule = best_stance.schedule.wrist, best_stance.schedule
+    switch = rows[1]["end_time_s"] - schedule.release_time_s
+    for shift in (-1e-3, 1e-3):
+        moved = ScheduledWrist(
+            wrist.release_deg, PiecewiseTorque((0.0, switch + shift, 1.0), (-T15, T15)), wrist.torque_limit_Nm
+        )
+        swing = simulate(best_stance.problem.params, wrist=moved, shoulder=schedule.shoulder, criterion="stance-center")
+        assert swing.head_speed < best_stance.head_speed
+
+
 def test_a_ball_position_or_the_carry_with_the_stance_center_is_refused_in_one_line():
     for options in ({"ball_position_m": 0.1}, {"objective": "carry"}):
         with pytest.raises(ParameterError, match="stance-center") as refused:
