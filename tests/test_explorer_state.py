@@ -308,7 +308,7 @@ def test_the_optimize_job_cancels_within_an_iteration():
 
 
 def test_the_optimize_job_says_why_it_cannot_run():
-    view, error, _ = run_optimize_job(load_preset("lampsa-driver"), criterion="stance-center", timeout_s=60)
+    view, error, _ = run_optimize_job(load_preset("lampsa-driver"), criterion="sideways", timeout_s=60)
     assert view is None and "criterion" in str(error) and "\n" not in str(error)
 
 

@@ -335,7 +335,7 @@ def transcribe(problem: OptimalSwingProblem, structure: Sequence[Arc], degree: i
         releases_at_limit = _releases_at_limit(structure, k) and not problem.shoulder_is_control
         if not locked and not releases_at_limit:
             state_lo[WRIST] = stopper  # the stopper: no re-cocking past the initial angle
-        if not locked:
+        if not locked and problem.criterion == "stance-center":
             state_lo[n + ARM] = ARM_RATE_MIN_RAD_S  # the ordinary path ends a swing whose arm stalls
         running: Callable[[Any, Any, Any], Any] | None = None
         if effort:
@@ -381,7 +381,8 @@ def transcribe(problem: OptimalSwingProblem, structure: Sequence[Arc], degree: i
                     -T,
                 )
             )
-        if arc.wrist == "locked" and k + 1 < len(structure) and structure[k + 1].wrist == "free":
+        last_lock = arc.wrist == "locked" and k + 1 < len(structure) and structure[k + 1].wrist == "free"
+        if last_lock and problem.criterion == "stance-center":
             boundary.append(release_not_before_natural(sym, k))
         if arc.ends_at_time_s is not None:
             b = arc.ends_at_time_s
@@ -432,6 +433,9 @@ def transcribe(problem: OptimalSwingProblem, structure: Sequence[Arc], degree: i
 #: The arm keeps at least this rate once the wrist is free (rad/s): the ordinary path stops a swing whose arm
 #: stalls (TorqueTooWeak).  Measured: the robot-club optimum at T = 15 N m by the stance-center criterion braked
 #: the arm with the wrist's reaction after the shoulder trapezoid ended, and its re-simulation stalled at 250.6 deg.
+#: This bound and :func:`release_not_before_natural` hold for the stance-center criterion only, where they were
+#: found needed: with both on every problem, the lampsa-driver problem with the ball at 0.4 m (where neither is
+#: active) ended on its 64-interval mesh at IPOPT's Feasible_Point_Found instead of 50.22837 m/s.
 ARM_RATE_MIN_RAD_S = 0.1
 #: The release comes this share of T past the natural release at least (N m per N m), so that the ordinary path
 #: meets the natural release first (the two events at one instant would race).
