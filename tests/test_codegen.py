@@ -50,7 +50,9 @@ def test_regenerating_gives_the_committed_text():
     assert set(texts) == set(committed), REGENERATE
     for name, text in texts.items():
         assert text == committed[name], f"{name}: {REGENERATE}"
-    assert json.loads(MANIFEST.read_text()) == manifest(texts), REGENERATE
+    # the sources' hashes are the quick test's to check (above): on mutmut's copy of the tree they are the hashes
+    # of its rewritten sources, and this test, the only one that reads the generator's output, must run there
+    assert json.loads(MANIFEST.read_text())["files"] == manifest(texts)["files"], REGENERATE
 
 
 def test_a_mode_count_without_a_committed_module_is_generated_on_the_fly():

@@ -103,6 +103,31 @@ DESELECTED = {
     SAMPLE: ("--deselect", "tests/test_codegen.py::test_manifest_matches_the_sources_and_the_committed_files"),
 }
 
+# slow tests an entry runs all the same, because they are the only tests that reach some of its functions: the
+# code generator's text (its 905 mutants) is compared verbatim only by the regeneration test, and the optimizer's
+# shoulder-torque and triple-model paths only by two slow solves. mutmut runs a mutant's tests fastest first and
+# stops at the first failure, so a slow test runs only for the mutants the fast ones leave alive.
+SLOW_INCLUDED = {
+    SAMPLE: (
+        "tests/test_codegen.py::test_regenerating_gives_the_committed_text",
+        "tests/test_optimal.py::test_the_shoulder_as_a_control_does_at_least_as_well_as_the_presets_constant_torque",
+        "tests/test_triple_model.py::test_the_optimizer_solves_it_through_its_casadi_form",
+    ),
+}
+
+
+def _slow_left_out(work: Path, tests: list[str], included: tuple[str, ...]) -> list[str]:
+    """``--deselect`` arguments for the selection's slow tests but ``included`` (``-m "not slow"`` if none is)."""
+    if not included:
+        return ["-m", "not slow"]
+    command = [sys.executable, "-m", "pytest", "--collect-only", "-q", "-p", "no:cacheprovider", "-m", "slow", *tests]
+    listed = subprocess.run(command, cwd=work, capture_output=True, text=True, check=False).stdout.splitlines()
+    slow = [line.strip() for line in listed if "::" in line]
+    missing = sorted(set(included) - set(slow))
+    if missing:
+        sys.exit(f"not slow tests of the selection: {', '.join(missing)}")
+    return [argument for test in slow if test not in included for argument in ("--deselect", test)]
+
 
 def _scope() -> list[str]:
     """The source files ``[tool.mutmut]`` mutates (its ``only_mutate`` minus ``do_not_mutate``), sorted."""
@@ -146,7 +171,8 @@ def _scratch(name: str, exclude: list[str]) -> Path:
                 sys.exit(f"{module} changed since mutation-runs/{name} was made: delete that folder and run again")
     text = (ROOT / "pyproject.toml").read_text(encoding="utf-8")
     text = re.sub(r"(?ms)^only_mutate = \[.*?^\]", f"only_mutate = {json.dumps(list(modules))}", text)
-    arguments = ["-p", "no:cacheprovider", "-m", "not slow", *DESELECTED.get(name, ())]
+    slow = _slow_left_out(work, tests, SLOW_INCLUDED.get(name, ()))
+    arguments = ["-p", "no:cacheprovider", *slow, *DESELECTED.get(name, ())]
     text = re.sub(r"(?m)^pytest_add_cli_args = .*$", f"pytest_add_cli_args = {json.dumps(arguments)}", text)
     text = re.sub(
         r"(?m)^pytest_add_cli_args_test_selection = .*$",
