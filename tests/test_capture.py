@@ -101,6 +101,15 @@ def test_planar_swing_gives_the_plane_exactly(swing, params, tmp_path):
     assert d["plane"]["rms_out_of_plane_m"] < 1e-4
     target = d["plane"]["target_axis"]
     assert target == pytest.approx([math.cos(math.radians(30)), math.sin(math.radians(30)), 0.0], abs=1e-4)
+    # the impact block is the recording's last downswing sample, the lowest head point: the swing's state there
+    # (measured: arm angle 0.16 deg, wrist angle 0.19 deg, ball position 8.3 mm off, rates 1.3e-4 and 4.0e-4)
+    h, impact = swing.history, d["impact"]
+    k = int(np.argmin(h["head_y_m"]))
+    assert abs(impact["arm_angle_deg"] - math.degrees(h["arm_angle_rad"][k])) < 0.5
+    assert abs(impact["wrist_angle_deg"] - math.degrees(h["wrist_angle_rad"][k])) < 0.5
+    assert abs(impact["ball_position_m"] - h["head_x_m"][k]) < 0.02
+    assert impact["arm_rate_rad_s"] == pytest.approx(h["arm_rate_rad_s"][k], rel=2e-3)
+    assert impact["wrist_rate_rad_s"] == pytest.approx(h["wrist_rate_rad_s"][k], rel=2e-3)
 
 
 def test_trc_of_the_same_swing_gives_the_same_answer(swing, params, tmp_path):
@@ -122,6 +131,19 @@ def test_trc_of_the_same_swing_gives_the_same_answer(swing, params, tmp_path):
         ("replay", "head_speed_m_s", 1e-6),
     ):
         assert a[block][key] == pytest.approx(b[block][key], abs=tolerance), (block, key)
+
+
+def test_the_replay_tables_name_their_columns_and_end_with_the_recording():
+    from golfswing.actuation.profiles import TableEnded
+    from golfswing.analysis.capture.replay import torque_tables
+
+    shoulder, wrist = torque_tables(np.array([0.0, 0.1, 0.2]), np.array([10.0, 30.0, 20.0]), np.array([0.0, 4.0, 2.0]))
+    assert (shoulder(0.05), wrist.profile(0.15)) == pytest.approx((20.0, 3.0), abs=1e-12)
+    for table, column in ((shoulder, "shoulder_torque_Nm"), (wrist.profile, "wrist_torque_Nm")):
+        with pytest.raises(TableEnded, match=rf"^capture:{column}: the torque table ends at 0.2 s but the swing"):
+            table(0.25)
+    held, _ = torque_tables(np.array([0.0, 0.1]), np.array([1.0, 2.0]), np.array([0.0, 0.0]), hold=True)
+    assert held(5.0) == 2.0
 
 
 def test_inverse_dynamics_of_the_exact_motion_gives_the_simulated_torques(swing):

@@ -150,6 +150,21 @@ def test_initial_angle_variant_starts_where_asked(lampsa):
     assert math.degrees(runner.fast.y_start[1]) == pytest.approx(-99.0, abs=1e-12)
 
 
+def test_the_nw_run_is_the_natural_release_swing_recorded_at_whole_degrees(lampsa):
+    from golfswing.actuation.profiles import Constant
+    from golfswing.actuation.wrist import NaturalRelease
+    from golfswing.models import RigidDoublePendulum
+    from golfswing.simulation.fast_rigid import MAXIMUM, head_kinematics
+
+    sweep = Chapter2Sweep(lampsa, workers=1)
+    run = sweep.nw_run()
+    recorded = np.flatnonzero(np.isfinite(run.record_t))
+    assert np.allclose(np.degrees(run.record_y[recorded, 0]), recorded, atol=1e-9)
+    reference = simulate_swing(RigidDoublePendulum(lampsa), NaturalRelease(), Constant(110.0), "maximum")
+    head_speed = head_kinematics(sweep.fast.coef, run.impact_y[MAXIMUM])[0]
+    assert head_speed == pytest.approx(reference.head_speed, rel=2e-12)  # measured 1.6e-13
+
+
 def test_bad_sweep_inputs(lampsa):
     with pytest.raises(GolfswingError, match="XW"):
         Chapter2Sweep(lampsa).run(actions=["XW"])

@@ -539,6 +539,7 @@ def test_study_run_json_plot_and_text_are_the_runs(invoke, tmp_path):
     assert done.code == 0 and done.stderr == ""
     printed = json.loads(done.stdout)
     assert (printed["swings"], printed["chunks"], printed["failed"], printed["sample_limit"]) == (6, 2, 0, 6)
+    assert printed["finished_chunks"] == 2 and printed["computed_swings"] == 6 and printed["reused_chunks"] == 0
     assert printed["engine"]["name"] == "local" and printed["engine"]["workers"] == 1
     assert printed == json.loads((out / "summary.json").read_text())
     # the same rows as the Python call with the same arguments

@@ -113,6 +113,19 @@ def test_the_optimum_stays_within_its_bounds(best_max):
     assert frame["wrist_angle_rad"].to_numpy()[~locked].min() >= stopper - 1e-7
 
 
+def test_the_history_reads_the_shoulder_torque_at_each_rows_time(best_max):
+    import dataclasses
+
+    from golfswing.actuation.profiles import parse_torque_spec
+
+    assert set(best_max.to_pandas()["shoulder_torque_Nm"]) == {110.0}  # the preset's constant
+    ramp = parse_torque_spec("ramp:110:0.05")
+    ramped = dataclasses.replace(best_max, schedule=dataclasses.replace(best_max.schedule, shoulder=ramp))
+    frame = ramped.to_pandas()
+    assert frame["shoulder_torque_Nm"].tolist() == [float(ramp(t)) for t in frame.index]
+    assert frame["shoulder_torque_Nm"].iloc[0] == 0.0 and frame["shoulder_torque_Nm"].iloc[-1] == 110.0
+
+
 def test_the_mesh_is_refined_until_the_objective_settles(best_max):
     meshes = best_max.solve.meshes
     assert len(meshes) >= 2

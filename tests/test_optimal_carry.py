@@ -126,6 +126,29 @@ def test_the_carry_json_adds_the_shot_and_its_verification(carry_optimum):
     assert "carry (re-simulated shot)" in carry_optimum.summary()
 
 
+def test_without_a_head_speed_optimum_the_carry_solve_first_solves_the_same_head_speed_problem(monkeypatch):
+    from golfswing.analysis.optimal_carry import optimize_carry
+    from golfswing.params.presets import load_preset
+
+    class Solved(Exception):  # stops the carry solve where the head-speed solve would have run
+        pass
+
+    seen = {}
+
+    def head_speed_solve(params, **options):
+        seen.update(options, params=params)
+        raise Solved
+
+    monkeypatch.setattr("golfswing.analysis.optimize.optimize_swing", head_speed_solve)
+    params = load_preset("lampsa-driver")
+    with pytest.raises(Solved):
+        optimize_carry(params, wrist_torque_max_Nm=12.0, criterion="vertical", shoulder_torque_max_Nm=120.0)
+    assert seen["params"] is params
+    assert (seen["wrist_torque_max_Nm"], seen["criterion"], seen["shoulder_torque_max_Nm"]) == (12.0, "vertical", 120.0)
+    assert (seen["ball_position_m"], seen["shoulder"], seen["shoulder_power_max_W"]) == (None, None, None)
+    assert (seen["mesh_tolerance"], seen["baseline"]) == (1e-5, True)
+
+
 @pytest.mark.cli("optimize --objective")
 def test_optimize_objective_carry_on_the_command_line_prints_the_shot(invoke, monkeypatch, carry_optimum):
     seen = {}

@@ -150,3 +150,55 @@ def test_a_failed_robot_solve_says_that_v_h_still_falls_after_the_release(monkey
     message = str(failure.value)
     assert "\n" not in message and message.startswith("IPOPT converged from none of the starts")
     assert "v_h still falls after the release (NW: released at 0.225 s, lowest v_h at 0.285 s)" in message
+
+
+def test_the_flexible_grid_baseline_walks_the_chapter2_grid_and_reruns_each_actions_best(monkeypatch):
+    """The grid's enumeration with a stand-in runner (no swing integrated): PW from the first whole degree past the
+    natural release until the lock would need more than T, AW onsets up to the NW impact angle, PAW every PW release
+    with every onset from it on; each action's best re-run on the ordinary path, whose head speed is reported."""
+    from types import SimpleNamespace
+
+    from golfswing.actuation.wrist import ActiveWrist, PassiveActiveWrist, PassiveWrist
+    from golfswing.analysis import optimal_flexible
+    from golfswing.errors import TorqueLimitExceeded
+
+    nw = SimpleNamespace(
+        release=SimpleNamespace(arm_angle_deg=170.4), impact=SimpleNamespace(arm_angle_deg=175.2),
+        head_speed=40.0, ball_position=0.0,
+    )  # fmt: skip
+    tried = []
+
+    def speed(wrist) -> float:  # best PW at 172, AW at 174, PAW at (171, 173)
+        if isinstance(wrist, PassiveWrist):
+            return 41.0 - abs(wrist.release_deg - 172)
+        if isinstance(wrist, ActiveWrist):
+            return 42.0 - abs(wrist.onset_deg - 174)
+        return 43.0 - abs(wrist.release_deg - 171) - abs(wrist.onset_deg - 173)
+
+    def run(wrist) -> float:
+        tried.append(wrist)
+        if isinstance(wrist, PassiveWrist) and wrist.release_deg >= 174:
+            raise TorqueLimitExceeded("the lock needs more than T")
+        return speed(wrist)
+
+    def ordinary(model, wrist, shoulder, criterion):
+        if wrist.__class__.__name__ == "NaturalRelease":
+            return nw
+        return SimpleNamespace(head_speed=speed(wrist) + 0.01, ball_position=0.02)
+
+    monkeypatch.setattr(optimal_flexible, "_swing_runner", lambda model, shoulder, criterion: run)
+    monkeypatch.setattr("golfswing.simulation.swing.simulate_swing", ordinary)
+    baseline = optimal_flexible.flexible_grid_baseline(SimpleNamespace(n_modes=1), None, 15.0, "maximum")
+    kinds = [type(w) for w in tried]
+    assert kinds.count(PassiveWrist) == 4 and kinds.count(ActiveWrist) == 5  # PW 171..174 (174 refused), AW 171..175
+    assert [(w.release_deg, w.onset_deg) for w in tried if isinstance(w, PassiveActiveWrist)] == [
+        (r, o) for r in (171.0, 172.0, 173.0) for o in range(int(r), 176)
+    ]
+    assert baseline.rows["PW"] == {"release_deg": 172.0, "head_speed_m_s": 41.01, "ball_position_m": 0.02}
+    assert baseline.rows["AW"]["onset_deg"] == 174.0 and baseline.head_speeds_m_s["AW"] == 42.01
+    assert baseline.rows["PAW"] == {
+        "release_deg": 171.0, "onset_deg": 173.0, "head_speed_m_s": 43.01, "ball_position_m": 0.02
+    }  # fmt: skip
+    assert baseline.head_speeds_m_s["NW"] == 40.0 and baseline.best_action == "PAW"
+    assert baseline.note.endswith("1 mode(s); 20 swings")  # 3 PW, 5 AW, 12 PAW
+    assert set(baseline._swings) == {"NW", "PW", "AW", "PAW"} and baseline._swings["NW"] is nw

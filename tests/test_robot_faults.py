@@ -310,3 +310,18 @@ def test_the_arm_balance_cross_check_trips_at_its_gate():
     for m in arm_balance_samples(40, 1.05 * gate, load_cell_step_N=0.01):
         controller.step(m)
     assert controller.stop_reason.endswith(": the resolver, the driver's torque read-back or a force sensor is wrong")
+
+
+def test_an_imbalance_at_the_gate_passes_and_one_a_bit_above_stops(monkeypatch):
+    # the gate is the largest imbalance a healthy swing may show ("limit" in the stop message): a residual of
+    # exactly the gate passes, the next float above it stops the swing, either sign
+    config = ImpedanceConfig(
+        golfer_arm_inertia_kg_m2=0.06, period_s=1e-3, shoulder_torque=Constant(0.0), robot_arm_inertia_kg_m2=0.082
+    )
+    gate = ImpedanceController(config).balance_gate_Nm
+    for residual, stops in ((gate, False), (-gate, False), (math.nextafter(gate, math.inf), True)):
+        controller = ImpedanceController(config)
+        monkeypatch.setattr(controller, "_balance_residual", lambda *_, value=residual: value)
+        for m in arm_balance_samples(5, 0.0):
+            controller.step(m)
+        assert controller.stopped is stops, (residual, controller.stop_reason)

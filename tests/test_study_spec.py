@@ -113,6 +113,24 @@ def test_bad_specs_name_the_key(text, fragments):
         assert fragment in message, message
 
 
+def test_a_params_file_is_read_relative_to_the_spec_and_kept_as_a_file(tmp_path):
+    from golfswing.params import preset_toml
+
+    (tmp_path / "mine.toml").write_text(preset_toml("lampsa-driver").replace("mass_kg = 0.394", "mass_kg = 0.41"))
+    text = RIGID_GRID.replace('preset = "lampsa-driver"', 'params = "mine.toml"')
+    spec = spec_from_mapping(tomllib.loads(text), source=str(tmp_path / "tiny.toml"))
+    assert spec.base_is_file and spec.base == str(tmp_path / "mine.toml")
+    assert spec.base_params().club.mass_kg == 0.41
+    assert spec.to_mapping()["study"]["params"] == spec.base
+
+
+def test_the_knee_is_where_the_curve_first_reaches_its_threshold():
+    from golfswing.analysis.study.summarize import _knee
+
+    x, y = np.array([0.0, 1.0, 2.0, 3.0]), np.array([0.0, 1.0, 2.0, 4.0])
+    assert [_knee(x, y, threshold) for threshold in (-1.0, 0.5, 2.0, 3.0)] == [0.0, 0.5, 2.0, 2.5]
+
+
 def test_sweep_needs_a_model_with_the_chapter2_grid():
     text = RIGID_GRID.replace('preset = "lampsa-driver"', 'preset = "ch4-golfer"')
     text = text.replace("[factors.arm]\nmass_kg = { start = 6.0, stop = 8.0, step = 1.0 }", "")
