@@ -556,9 +556,8 @@ def test_study_run_json_plot_and_text_are_the_runs(invoke, tmp_path):
     # the library names its arguments (out_dir, workers); the command says its options instead
     other = invoke("study", spec, "--out", out, "--workers", "1", "--sample", "5")
     assert other.code == 2 and other.stderr.startswith(f"golfswing: error: --out {out}: holds the results of another")
-    with pytest.raises(
-        ParameterError, match="^" + re.escape(f"out_dir {out}: holds") + r" the results of another study"
-    ):
+    holds = f"out_dir {out}: holds the results of another study (cli-quick, 6 rows; sample limit 6); give another"
+    with pytest.raises(ParameterError, match="^" + re.escape(holds) + " folder or remove it$"):
         run_study(spec, out, workers=1, sample=5)
     both = invoke("study", spec, "--out", tmp_path / "x", "--workers", "1", "--scheduler", "tcp://127.0.0.1:9")
     assert both.code == 2 and both.stderr.startswith("golfswing: error: --workers: for local processes; the Dask")

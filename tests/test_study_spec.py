@@ -184,6 +184,35 @@ def test_grid_rows_are_the_full_factorial_last_factor_fastest():
     assert [c.size for c in design.chunks()] == [4, 2]
 
 
+def test_a_pool_whose_workers_keep_dying_gives_up_after_its_retries(monkeypatch):
+    from concurrent.futures import Future
+    from concurrent.futures.process import BrokenProcessPool
+
+    from golfswing.analysis.study import run as study_run
+
+    pools = []
+
+    class DyingPool:  # every chunk's worker dies: the pool is broken at once
+        def __init__(self, max_workers: int, initializer: object) -> None:
+            pools.append(max_workers)
+
+        def submit(self, *_: object) -> Future:
+            future: Future = Future()
+            future.set_exception(BrokenProcessPool("a worker died"))
+            return future
+
+        def shutdown(self, wait: bool = True, cancel_futures: bool = False) -> None:
+            pass
+
+    monkeypatch.setattr("concurrent.futures.ProcessPoolExecutor", DyingPool)
+    spec = spec_of(RIGID_GRID)
+    with pytest.raises(
+        study_run.StudyIncomplete, match=r"^2 chunks not evaluated: worker processes died 3 times; rerun to resume$"
+    ):
+        list(study_run._local_results(spec, Design(spec).chunks(), workers=2, retries=2))
+    assert pools == [2, 2, 2]  # the first pool and one per retry
+
+
 def test_rows_do_not_depend_on_chunking_or_sampling():
     spec = spec_of(RANDOM)
     design = Design(spec)
