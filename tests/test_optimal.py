@@ -126,6 +126,19 @@ def test_the_history_reads_the_shoulder_torque_at_each_rows_time(best_max):
     assert frame["shoulder_torque_Nm"].iloc[0] == 0.0 and frame["shoulder_torque_Nm"].iloc[-1] == 110.0
 
 
+def test_a_linear_control_runs_across_its_interval_and_a_phase_of_no_duration_keeps_its_start():
+    def phase(times: list[float], start: list[float], end: list[float]) -> co.PhaseSolution:
+        n = len(start)
+        return co.PhaseSolution(
+            "p", times[0], times[-1], np.array(times), np.zeros((n + 1, 1)), np.zeros((n, 1)), np.zeros((n, 1, 1)),
+            np.array([start]).T, np.array([1.0]), controls_end=np.array([end]).T,
+        )  # fmt: skip
+
+    ramped = phase([0.0, 0.1, 0.2], [1.0, 3.0], [2.0, 5.0])
+    assert [ramped.control_at(t)[0] for t in (0.0, 0.05, 0.15, 0.2, 0.3)] == pytest.approx([1.0, 1.5, 4.0, 5.0, 5.0])
+    assert phase([0.3, 0.3], [1.0], [2.0]).control_at(0.3)[0] == 1.0  # an interval of no length: no slope to read
+
+
 def test_the_mesh_is_refined_until_the_objective_settles(best_max):
     meshes = best_max.solve.meshes
     assert len(meshes) >= 2

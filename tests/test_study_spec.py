@@ -213,6 +213,20 @@ def test_a_pool_whose_workers_keep_dying_gives_up_after_its_retries(monkeypatch)
     assert pools == [2, 2, 2]  # the first pool and one per retry
 
 
+def test_a_registered_backend_is_chosen_by_its_priority_or_by_name(monkeypatch):
+    from golfswing.actuation.wrist import NaturalRelease
+    from golfswing.analysis.study import evaluate as ev
+
+    monkeypatch.setattr(ev, "_BACKENDS", dict(ev._BACKENDS))  # the shipped ones, left as they were
+    params, wrist = load_preset("lampsa-driver"), NaturalRelease()
+    assert ev.select_backend(params, wrist, "maximum", ("head_speed",), "auto").name == "chapter2-kernel"
+    mine = ev.SwingBackend("mine", lambda *_: True, ev._reference_evaluate, priority=99)
+    ev.register_backend(mine)
+    assert ev.backend_names() == ["mine", "flexible-kernel", "chapter2-kernel", "reference"]
+    assert ev.select_backend(params, wrist, "maximum", ("head_speed",), "auto") is mine
+    assert ev.select_backend(params, wrist, "maximum", ("head_speed",), "reference").name == "reference"
+
+
 def test_rows_do_not_depend_on_chunking_or_sampling():
     spec = spec_of(RANDOM)
     design = Design(spec)
