@@ -188,7 +188,8 @@ def test_the_flexible_grid_baseline_walks_the_chapter2_grid_and_reruns_each_acti
 
     monkeypatch.setattr(optimal_flexible, "_swing_runner", lambda model, shoulder, criterion: run)
     monkeypatch.setattr("golfswing.simulation.swing.simulate_swing", ordinary)
-    baseline = optimal_flexible.flexible_grid_baseline(SimpleNamespace(n_modes=1), None, 15.0, "maximum")
+    model = SimpleNamespace(name="flexible", n_modes=1)
+    baseline = optimal_flexible.flexible_grid_baseline(model, None, 15.0, "maximum")
     kinds = [type(w) for w in tried]
     assert kinds.count(PassiveWrist) == 4 and kinds.count(ActiveWrist) == 5  # PW 171..174 (174 refused), AW 171..175
     assert [(w.release_deg, w.onset_deg) for w in tried if isinstance(w, PassiveActiveWrist)] == [
@@ -200,5 +201,5 @@ def test_the_flexible_grid_baseline_walks_the_chapter2_grid_and_reruns_each_acti
         "release_deg": 171.0, "onset_deg": 173.0, "head_speed_m_s": 43.01, "ball_position_m": 0.02
     }  # fmt: skip
     assert baseline.head_speeds_m_s["NW"] == 40.0 and baseline.best_action == "PAW"
-    assert baseline.note.endswith("1 mode(s); 20 swings")  # 3 PW, 5 AW, 12 PAW
+    assert baseline.note.endswith("on the flexible model, 1 mode(s); 20 swings")  # 3 PW, 5 AW, 12 PAW
     assert set(baseline._swings) == {"NW", "PW", "AW", "PAW"} and baseline._swings["NW"] is nw
