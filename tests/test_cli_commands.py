@@ -539,6 +539,7 @@ def test_study_run_json_plot_and_text_are_the_runs(invoke, tmp_path):
     assert done.code == 0 and done.stderr == ""
     printed = json.loads(done.stdout)
     assert (printed["swings"], printed["chunks"], printed["failed"], printed["sample_limit"]) == (6, 2, 0, 6)
+    assert printed["finished_chunks"] == 2 and printed["computed_swings"] == 6 and printed["reused_chunks"] == 0
     assert printed["engine"]["name"] == "local" and printed["engine"]["workers"] == 1
     assert printed == json.loads((out / "summary.json").read_text())
     # the same rows as the Python call with the same arguments
@@ -555,9 +556,8 @@ def test_study_run_json_plot_and_text_are_the_runs(invoke, tmp_path):
     # the library names its arguments (out_dir, workers); the command says its options instead
     other = invoke("study", spec, "--out", out, "--workers", "1", "--sample", "5")
     assert other.code == 2 and other.stderr.startswith(f"golfswing: error: --out {out}: holds the results of another")
-    with pytest.raises(
-        ParameterError, match="^" + re.escape(f"out_dir {out}: holds") + r" the results of another study"
-    ):
+    holds = f"out_dir {out}: holds the results of another study (cli-quick, 6 rows; sample limit 6); give another"
+    with pytest.raises(ParameterError, match="^" + re.escape(holds) + " folder or remove it$"):
         run_study(spec, out, workers=1, sample=5)
     both = invoke("study", spec, "--out", tmp_path / "x", "--workers", "1", "--scheduler", "tcp://127.0.0.1:9")
     assert both.code == 2 and both.stderr.startswith("golfswing: error: --workers: for local processes; the Dask")

@@ -113,6 +113,24 @@ def test_bad_specs_name_the_key(text, fragments):
         assert fragment in message, message
 
 
+def test_a_params_file_is_read_relative_to_the_spec_and_kept_as_a_file(tmp_path):
+    from golfswing.params import preset_toml
+
+    (tmp_path / "mine.toml").write_text(preset_toml("lampsa-driver").replace("mass_kg = 0.394", "mass_kg = 0.41"))
+    text = RIGID_GRID.replace('preset = "lampsa-driver"', 'params = "mine.toml"')
+    spec = spec_from_mapping(tomllib.loads(text), source=str(tmp_path / "tiny.toml"))
+    assert spec.base_is_file and spec.base == str(tmp_path / "mine.toml")
+    assert spec.base_params().club.mass_kg == 0.41
+    assert spec.to_mapping()["study"]["params"] == spec.base
+
+
+def test_the_knee_is_where_the_curve_first_reaches_its_threshold():
+    from golfswing.analysis.study.summarize import _knee
+
+    x, y = np.array([0.0, 1.0, 2.0, 3.0]), np.array([0.0, 1.0, 2.0, 4.0])
+    assert [_knee(x, y, threshold) for threshold in (-1.0, 0.5, 2.0, 3.0)] == [0.0, 0.5, 2.0, 2.5]
+
+
 def test_sweep_needs_a_model_with_the_chapter2_grid():
     text = RIGID_GRID.replace('preset = "lampsa-driver"', 'preset = "ch4-golfer"')
     text = text.replace("[factors.arm]\nmass_kg = { start = 6.0, stop = 8.0, step = 1.0 }", "")
@@ -164,6 +182,49 @@ def test_grid_rows_are_the_full_factorial_last_factor_fastest():
     assert list(rows["golfer.shoulder_torque_Nm"]) == [90.0] * 3 + [110.0] * 3
     assert list(rows["arm.mass_kg"]) == [6.0, 7.0, 8.0] * 2
     assert [c.size for c in design.chunks()] == [4, 2]
+
+
+def test_a_pool_whose_workers_keep_dying_gives_up_after_its_retries(monkeypatch):
+    from concurrent.futures import Future
+    from concurrent.futures.process import BrokenProcessPool
+
+    from golfswing.analysis.study import run as study_run
+
+    pools = []
+
+    class DyingPool:  # every chunk's worker dies: the pool is broken at once
+        def __init__(self, max_workers: int, initializer: object) -> None:
+            pools.append(max_workers)
+
+        def submit(self, *_: object) -> Future:
+            future: Future = Future()
+            future.set_exception(BrokenProcessPool("a worker died"))
+            return future
+
+        def shutdown(self, wait: bool = True, cancel_futures: bool = False) -> None:
+            pass
+
+    monkeypatch.setattr("concurrent.futures.ProcessPoolExecutor", DyingPool)
+    spec = spec_of(RIGID_GRID)
+    with pytest.raises(
+        study_run.StudyIncomplete, match=r"^2 chunks not evaluated: worker processes died 3 times; rerun to resume$"
+    ):
+        list(study_run._local_results(spec, Design(spec).chunks(), workers=2, retries=2))
+    assert pools == [2, 2, 2]  # the first pool and one per retry
+
+
+def test_a_registered_backend_is_chosen_by_its_priority_or_by_name(monkeypatch):
+    from golfswing.actuation.wrist import NaturalRelease
+    from golfswing.analysis.study import evaluate as ev
+
+    monkeypatch.setattr(ev, "_BACKENDS", dict(ev._BACKENDS))  # the shipped ones, left as they were
+    params, wrist = load_preset("lampsa-driver"), NaturalRelease()
+    assert ev.select_backend(params, wrist, "maximum", ("head_speed",), "auto").name == "chapter2-kernel"
+    mine = ev.SwingBackend("mine", lambda *_: True, ev._reference_evaluate, priority=99)
+    ev.register_backend(mine)
+    assert ev.backend_names() == ["mine", "flexible-kernel", "chapter2-kernel", "reference"]
+    assert ev.select_backend(params, wrist, "maximum", ("head_speed",), "auto") is mine
+    assert ev.select_backend(params, wrist, "maximum", ("head_speed",), "reference").name == "reference"
 
 
 def test_rows_do_not_depend_on_chunking_or_sampling():
