@@ -96,36 +96,43 @@ def test_the_rising_margin_holds_on_the_free_arcs_and_fades_out_over_the_last_tw
     assert min(path_rows[locked_rows:]) == 0.0 and path_rows[locked_rows] == RISING_MARGIN
 
 
-def test_a_small_flexible_optimum_verifies_and_beats_the_grid_swings_around_the_best_paw():
-    """The driver (1 mode, T = 15 N m) on a small mesh: refined until it changes < 2e-3, re-simulated on the
-    ordinary path to 1e-4, and at least as fast as every PAW swing around the flexible grid's best (release
-    188 deg, +T from 208 deg: 43.8436 m/s by flexible_grid_baseline, 5187 swings)."""
+@pytest.fixture(scope="module")
+def small_optimum():
+    """The driver (1 mode, T = 15 N m) from the default first mesh (24 free intervals), refined once where it needs
+    it and settled to 1e-2 (the default 1e-5 takes minutes: docs/optimal-control.md)."""
+    from golfswing.analysis.optimize import optimize_swing
+
+    return optimize_swing(
+        resolve_params(None, "driver"), wrist_torque_max_Nm=T15, n_modes=1, mesh_tolerance=1e-2, baseline=False
+    )
+
+
+def test_a_small_flexible_optimum_is_refined_where_it_needs_it_verifies_and_beats_the_grid_swings(small_optimum):
+    """Re-simulated on the ordinary path to 1e-4, and faster than every PAW swing around the flexible grid's best
+    (release 188 deg, +T from 208 deg: 43.8436 m/s by flexible_grid_baseline, 5187 swings)."""
     from golfswing.actuation.profiles import parse_torque_spec
     from golfswing.actuation.wrist import PassiveActiveWrist, WristTorque
-    from golfswing.analysis.optimize import optimize_swing
     from golfswing.models.flexible import FlexibleSwingModel
     from golfswing.simulation.swing import simulate_swing
 
-    params = resolve_params(None, "driver")
-    result = optimize_swing(
-        params, wrist_torque_max_Nm=T15, n_modes=1, free_intervals=24, mesh_tolerance=2e-3, baseline=False
-    )
+    result = small_optimum
     check = result.verification
     assert check.agrees and abs(check.relative_difference) <= 1e-4
-    assert check.swing.impact.time_s == pytest.approx(
-        result.impact_time, abs=1e-4
-    )  # the same maximum, not an early one
+    assert check.swing.impact.time_s == pytest.approx(result.impact_time, abs=1e-4)  # the same maximum
     meshes = result.solve.meshes
-    assert meshes[-1].relative_change < 2e-3 and meshes[-1].intervals == 2 * meshes[-2].intervals
-    assert result.head_speed == pytest.approx(44.2754, rel=1e-3)  # 38 intervals; 76: 44.2815
+    assert meshes[-1].relative_change < 1e-2 and all(m.relative_change >= 1e-2 for m in meshes[1:-1])
+    # refined where it needs it: more intervals, but not every one halved
+    assert meshes[-2].intervals < meshes[-1].intervals < 2 * meshes[-2].intervals
+    assert len(result.solve.notes) == len(meshes) + 1  # the meshes and the margin's round, in words
+    assert result.head_speed == pytest.approx(44.7857, rel=1e-3)  # measured: 32: 44.5628, 55: 44.7857
     # the re-simulated v_h rises from the release to its impact maximum
     history = check.swing.sample(1e-4)
     free = (history["time_s"] > result.schedule.release_time_s) & (history["time_s"] < check.swing.impact.time_s - 1e-3)
     t, v = history["time_s"][free], history["head_vx_m_s"][free]
     step = np.diff(t) > 0  # the history repeats the instant of a phase change
     assert (np.diff(v)[step] / np.diff(t)[step]).min() > 0.0
-    one_mode = with_modes(params, 1)
-    model, shoulder = FlexibleSwingModel(one_mode), parse_torque_spec(one_mode.setup.shoulder_torque)
+    params = with_modes(resolve_params(None, "driver"), 1)
+    model, shoulder = FlexibleSwingModel(params), parse_torque_spec(params.setup.shoulder_torque)
     around = [
         simulate_swing(model, PassiveActiveWrist(float(r), WristTorque(T15), float(o)), shoulder, "maximum").head_speed
         for r in (186, 187, 188, 189)  # 190 deg needs more than T to hold the lock
@@ -133,6 +140,24 @@ def test_a_small_flexible_optimum_verifies_and_beats_the_grid_swings_around_the_
     ]
     assert max(around) == pytest.approx(43.8436, abs=1e-4)
     assert result.head_speed > max(around)
+
+
+def test_a_mesh_that_does_not_settle_is_refused_with_the_best_verified_value(small_optimum, monkeypatch):
+    from golfswing.analysis import optimal_flexible as of
+    from golfswing.errors import OptimizationError
+
+    def unsettled(*args, **kwargs):
+        raise of.MeshNotSettled(
+            "the objective did not settle to 1e-05 relative in 6 mesh refinements", small_optimum.solve
+        )
+
+    monkeypatch.setattr(of, "solve_flexible_swing", unsettled)
+    with pytest.raises(OptimizationError) as failure:
+        of.optimize_flexible_swing(resolve_params(None, "driver"), n_modes=1, baseline=False)
+    message = str(failure.value)
+    assert "\n" not in message and message.startswith("the objective did not settle to 1e-05")
+    v = small_optimum.verification.swing.head_speed
+    assert f"the best verified head speed, on the last mesh, is {v:.6f} m/s (re-simulated)" in message
 
 
 def test_a_failed_robot_solve_says_that_v_h_still_falls_after_the_release(monkeypatch):
@@ -203,3 +228,26 @@ def test_the_flexible_grid_baseline_walks_the_chapter2_grid_and_reruns_each_acti
     assert baseline.head_speeds_m_s["NW"] == 40.0 and baseline.best_action == "PAW"
     assert baseline.note.endswith("on the flexible model, 1 mode(s); 20 swings")  # 3 PW, 5 AW, 12 PAW
     assert set(baseline._swings) == {"NW", "PW", "AW", "PAW"} and baseline._swings["NW"] is nw
+
+
+def test_the_collocation_defect_is_zero_for_an_exact_state_polynomial_and_measures_a_wrong_one():
+    # x(t) = t^3 on one interval [0, h]: the degree-3 state polynomial holds it exactly, so x' = 3 t^2 has no
+    # defect, while x' = 0 leaves h |p'| / max|x| = 3 s^2 at tau = s
+    tau = op.co.radau_scheme(3)[0]
+    h = 0.2
+    times = tau * h
+    phase = op.co.PhaseSolution(
+        "cubic",
+        0.0,
+        h,
+        np.array([0.0, h]),
+        np.array([[0.0], [h**3]]),
+        times[None, 1:],
+        (times[1:] ** 3).reshape(1, 3, 1),
+        np.zeros((1, 1)),
+        tau,
+    )
+    exact = op.co.collocation_defects(phase, lambda x, u, t: [3.0 * t**2], at=(0.3, 0.5))
+    wrong = op.co.collocation_defects(phase, lambda x, u, t: [0.0], at=(0.3, 0.5))
+    assert exact[0] == pytest.approx(0.0, abs=1e-12)
+    assert wrong[0] == pytest.approx(3 * 0.5**2)

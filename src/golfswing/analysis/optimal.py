@@ -831,23 +831,13 @@ class _Reporter:
         return None if self.progress is None else self.on_iteration
 
 
-def solve_optimal_swing(
-    problem: OptimalSwingProblem,
-    starts: dict[str, SwingResult],
-    *,
-    free_intervals: int = 48,
-    mesh_tolerance: float = 1e-5,
-    max_refinements: int = 5,
-    progress: ProgressCallback | None = None,
-) -> OptimalSolve:
-    """Solve from every start on the default structure, then fix the best one's switching structure and refine.
-
-    ``progress`` hears of every start, mesh and IPOPT iteration (:mod:`golfswing.analysis.optimal_progress`).
-    Raises :class:`~golfswing.errors.OptimizationError` when no start converges.
-    """
+def first_solves(
+    problem: OptimalSwingProblem, starts: dict[str, SwingResult], free_intervals: int, reporter: _Reporter
+) -> tuple[tuple[Arc, ...], co.OCPSolution, list[StartRecord], float]:
+    """Every start on the default structure's first mesh: (that structure, the best solution, the records, the
+    solver time in s).  Raises :class:`~golfswing.errors.OptimizationError` when no start converges."""
     if not starts:
         raise ValueError("solve_optimal_swing needs at least one start")
-    reporter = _Reporter(progress)
     solver_time = 0.0
     base = default_structure(max(8, free_intervals // 3), free_intervals)
     first_problem = co.Transcription(problem.transcribed(base), problem.solver_options(on_iteration=reporter.hook))
@@ -874,6 +864,25 @@ def solve_optimal_swing(
     if best is None:
         statuses = ", ".join(f"{r.name}: {r.status}" for r in records)
         raise OptimizationError(f"IPOPT converged from none of the starts ({statuses})")
+    return base, best, records, solver_time
+
+
+def solve_optimal_swing(
+    problem: OptimalSwingProblem,
+    starts: dict[str, SwingResult],
+    *,
+    free_intervals: int = 48,
+    mesh_tolerance: float = 1e-5,
+    max_refinements: int = 5,
+    progress: ProgressCallback | None = None,
+) -> OptimalSolve:
+    """Solve from every start on the default structure, then fix the best one's switching structure and refine.
+
+    ``progress`` hears of every start, mesh and IPOPT iteration (:mod:`golfswing.analysis.optimal_progress`).
+    Raises :class:`~golfswing.errors.OptimizationError` when no start converges.
+    """
+    reporter = _Reporter(progress)
+    base, best, records, solver_time = first_solves(problem, starts, free_intervals, reporter)
     notes: list[str] = []
     # smooth arcs converge fast (Radau, order 2d - 1): the structured problem starts from half the first mesh
     structure, ends = read_structure(problem, best, max(8, free_intervals // 2))

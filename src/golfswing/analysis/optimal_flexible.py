@@ -2,11 +2,18 @@
 
 The problem is :class:`~golfswing.analysis.optimal.OptimalSwingProblem`'s
 (the lock with its holding torque >= -T, then |G2| <= T, free release and
-impact times, the same arcs and steps of :func:`~golfswing.analysis.optimal.solve_optimal_swing`)
+impact times, the same starts as :func:`~golfswing.analysis.optimal.solve_optimal_swing`)
 on the generated CasADi equations of the flexible model
 (``golfswing.models.generated.flexible_m<m>_casadi``), whose head velocity
 counts the shaft tip's velocity (eq 3-36), as the flexible ``simulate`` path does.
-Four things differ, each because the shaft vibrates:
+Five things differ, each because the shaft vibrates:
+
+- **the mesh is refined where it needs it, the structure left free**
+  (:func:`solve_flexible_swing`): the optimum pumps the shaft with -T pulses
+  of a few ms between +T arcs; fixed as arcs read off the first mesh they
+  shrank to nothing and the structured problem stopped solving, so the torque
+  stays a control and the intervals with a large collocation defect or a
+  torque off its bounds are halved, mesh after mesh;
 
 - **the first maximum, with a margin**: the ordinary path's impact by the
   maximum criterion is the *first* maximum of v_h after the release (eq 3-35),
@@ -65,8 +72,10 @@ if TYPE_CHECKING:
 MODAL_BOUND_SHARE = 0.15
 #: An optimum within this share of the modal bound rests on it: refused.
 MODAL_BOUND_ACTIVE = 1e-3
-#: First-solve mesh of the free phase (intervals); the shaft's first mode gets about 20 per period on the driver.
-FREE_INTERVALS = 96
+#: First-solve mesh of the free phase (intervals).  Coarse on purpose: the refinement adds intervals where the
+#: defect or the torque asks (:func:`refined_fractions`), and the first mesh is expanded to SX (fast).  It also
+#: sets the rising margin's fade: over the last 2 of these intervals of the last arc, fixed while refining.
+FREE_INTERVALS = 24
 #: d v_h/dt >= this on the free arcs but at the very end (m/s^2): the optimum keeps off a plateau of v_h.
 RISING_MARGIN = 20.0
 #: Where inside each free interval the path constraints hold besides the collocation points: halfway between
@@ -81,6 +90,23 @@ EARLY_IMPACT_S = 1e-4
 #: Solves with a growing rising margin before an early re-simulated impact is given up on, and the growth.
 MARGIN_ROUNDS = 3
 MARGIN_GROWTH = 4.0
+#: The mesh refinement halves each interval whose collocation defect (:func:`~golfswing.simulation.collocation.
+#: collocation_defects`, at the check points) exceeds this share of the state's scale.  Measured on the driver's
+#: first mesh (96 free intervals): about 1e-6 while locked, 2e-5..2e-3 on the free phase, the largest near impact.
+DEFECT_SPLIT = 1e-3
+#: Refinements before a mesh that has not settled is given up on.
+MAX_REFINEMENTS = 8
+#: IPOPT's start on a refined mesh, from the last mesh's solution: a small barrier and the point left at its bounds
+#: (the bang intervals sit on them).  Measured on the driver (143 free intervals): 36 iterations instead of 55.
+WARM_START = {
+    "mu_init": 1e-6,
+    "bound_push": 1e-9,
+    "bound_frac": 1e-9,
+    "warm_start_init_point": "yes",
+    "warm_start_bound_push": 1e-9,
+    "warm_start_bound_frac": 1e-9,
+    "warm_start_mult_bound_push": 1e-9,
+}
 
 
 @dataclass(frozen=True)
@@ -282,6 +308,124 @@ def modal_peak(solution: co.OCPSolution, n_dof: int) -> float:
     return float(max(values))
 
 
+class MeshNotSettled(OptimizationError):
+    """The objective still changed by more than the tolerance on the last mesh allowed; ``solve`` holds that mesh."""
+
+    def __init__(self, message: str, solve: op.OptimalSolve) -> None:
+        super().__init__(message)
+        self.solve = solve
+
+
+def on_mesh(problem: co.Problem, fractions: Sequence[np.ndarray]) -> co.Problem:
+    """The transcribed problem with each phase's intervals given as fractions of its duration."""
+    phases = [
+        dataclasses.replace(p, mesh=tuple(float(v) for v in f), intervals=len(f))
+        for p, f in zip(problem.phases, fractions)
+    ]
+    return dataclasses.replace(problem, phases=phases)
+
+
+def refined_fractions(
+    problem: FlexibleSwingProblem, solution: co.OCPSolution, fractions: Sequence[np.ndarray]
+) -> tuple[list[np.ndarray], str]:
+    """The next mesh: each interval halved where its collocation defect exceeds ``DEFECT_SPLIT`` or, on a free
+    phase, where the wrist torque is not at one bound throughout (a switch, or a torque shaped by the rising
+    margin); every interval halved when none is singled out.  Returns the fractions and what was halved."""
+    T = problem.wrist_torque_max_Nm
+    flagged = []
+    counts = {"defect": 0, "torque": 0}
+    for phase in solution.phases:
+        locked = ":locked" in phase.name
+        rough = co.collocation_defects(phase, problem.symbolic.dynamics(locked), problem.check_points) > DEFECT_SPLIT
+        split = rough.copy()
+        if not locked:
+            ends = phase.controls if phase.controls_end is None else phase.controls_end
+            level_start, level_end = phase.controls[:, 0] / T, ends[:, 0] / T
+            at_bound = (np.abs(level_start - level_end) < op.BANG_TOLERANCE) & (
+                np.abs(level_start) > 1 - op.BANG_TOLERANCE
+            )
+            split |= ~at_bound
+            counts["torque"] += int((~at_bound & ~rough).sum())
+        counts["defect"] += int(rough.sum())
+        flagged.append(split)
+    if not any(split.any() for split in flagged):
+        flagged = [np.ones(len(f), dtype=bool) for f in fractions]
+        what = "every interval halved (none singled out)"
+    else:
+        what = (
+            f"{counts['defect']} interval(s) with a defect > {DEFECT_SPLIT:g} and {counts['torque']} where the torque "
+            "is off its bounds halved"
+        )
+    return [np.repeat(f / (1 + split), 1 + split) for f, split in zip(fractions, flagged)], what
+
+
+def solve_flexible_swing(
+    problem: FlexibleSwingProblem,
+    starts: dict[str, SwingResult],
+    *,
+    free_intervals: int = FREE_INTERVALS,
+    mesh_tolerance: float = 1e-5,
+    max_refinements: int = MAX_REFINEMENTS,
+    progress: Any = None,
+) -> op.OptimalSolve:
+    """The first mesh from every start (:func:`~golfswing.analysis.optimal.first_solves`), then the best one's
+    mesh refined where it needs it (:func:`refined_fractions`), each mesh started from the last one's solution,
+    until the objective changes by less than ``mesh_tolerance`` relative.
+
+    The switching structure is not fixed here (unlike the rigid problem): the wrist torque stays a continuous
+    piecewise-linear control on the refined mesh.  The driver's optimum pumps the shaft with short -T pulses
+    between +T arcs, arcs too short for a structure read off the first mesh: fixed as arcs, they shrank to nothing
+    and the structured problem stopped solving.  Raises :class:`MeshNotSettled` (with the last mesh's solve) when
+    the objective has not settled after ``max_refinements`` refinements.
+    """
+    reporter = op._Reporter(progress)
+    base, best, records, solver_time = op.first_solves(problem, starts, free_intervals, reporter)
+    transcribed = problem.transcribed(base)
+    fractions = [phase.fractions() for phase in transcribed.phases]
+    first_time = next(r.time_s for r in records if r.objective == best.objective)
+    meshes = [op.MeshRecord(sum(len(f) for f in fractions), best.objective, None, best.status, first_time)]
+    notes = [f"first mesh {meshes[0].intervals} intervals: {-best.objective:.7f} m/s"]
+    solution = best
+    options = problem.solver_options(on_iteration=reporter.hook)
+    options = dataclasses.replace(options, extra={**options.extra, **WARM_START})
+    settled = False
+    for level in range(1, max_refinements + 1):
+        fractions, what = refined_fractions(problem, solution, fractions)
+        total = sum(len(f) for f in fractions)
+        reporter.stage("mesh", f"refined mesh {level} ({total} intervals)", level / (max_refinements + 1))
+        started = time.perf_counter()
+        free = sum(len(f) for p, f in zip(transcribed.phases, fractions) if ":locked" not in p.name)
+        expand = problem.expand and free <= EXPAND_UP_TO_INTERVALS
+        attempt = co.solve(
+            on_mesh(transcribed, fractions),
+            co.guess_from_solution(solution),
+            dataclasses.replace(options, expand=expand),
+        )
+        elapsed = time.perf_counter() - started
+        solver_time += elapsed
+        if not attempt.success:
+            raise OptimizationError(
+                f"IPOPT did not converge on the refined mesh of {total} intervals ({attempt.status})"
+            )
+        change = abs(attempt.objective - solution.objective) / max(abs(attempt.objective), 1e-12)
+        meshes.append(op.MeshRecord(total, attempt.objective, change, attempt.status, elapsed))
+        notes.append(f"mesh {level}, {what}: {total} intervals, {-attempt.objective:.7f} m/s (change {change:.1e})")
+        solution = attempt
+        if change < mesh_tolerance:
+            settled = True
+            break
+    solve = op.OptimalSolve(
+        problem, solution, base, best, tuple(records), tuple(meshes), solver_time, False, tuple(notes)
+    )
+    if not settled:
+        raise MeshNotSettled(
+            f"the objective did not settle to {mesh_tolerance:g} relative in {max_refinements} mesh refinements "
+            f"(meshes {', '.join(f'{m.intervals}: {-m.objective:.6f}' for m in meshes)} m/s)",
+            solve,
+        )
+    return solve
+
+
 def optimize_flexible_swing(
     params: FlexibleParams,
     *,
@@ -295,12 +439,15 @@ def optimize_flexible_swing(
     modal_bound_m: float | None = None,
     rising_margin_m_s2: float = RISING_MARGIN,
     check_points: tuple[float, ...] = CHECK_POINTS,
+    max_refinements: int = MAX_REFINEMENTS,
     progress: Any = None,
 ) -> OptimalSwingResult:
     """Solve, refine and verify the optimal flexible swing (the steps of :func:`golfswing.analysis.optimize`).
 
-    Raises :class:`~golfswing.errors.OptimizationError` when no start converges, the mesh does not settle, the
-    optimum rests on the modal bound, or the re-simulation disagrees.
+    The mesh is refined where it needs it (:func:`solve_flexible_swing`) at most ``max_refinements`` times.
+    Raises :class:`~golfswing.errors.OptimizationError` when no start converges, the mesh does not settle (the
+    message gives the last mesh's re-simulated head speed), the optimum rests on the modal bound, or the
+    re-simulation disagrees.
     """
     from golfswing.actuation.profiles import parse_torque_spec
     from golfswing.actuation.wrist import NaturalRelease
@@ -337,9 +484,16 @@ def optimize_flexible_swing(
     rounds: list[str] = []
     for round_number in range(1, MARGIN_ROUNDS + 1):
         try:
-            solve = op.solve_optimal_swing(
-                problem, starts, free_intervals=free_intervals, mesh_tolerance=mesh_tolerance, progress=progress
+            solve = solve_flexible_swing(
+                problem,
+                starts,
+                free_intervals=free_intervals,
+                mesh_tolerance=mesh_tolerance,
+                max_refinements=max_refinements,
+                progress=progress,
             )
+        except MeshNotSettled as exc:
+            raise OptimizationError(f"{exc}; {_best_verified(problem, exc.solve)}") from None
         except OptimizationError as exc:
             raise OptimizationError(f"{exc}{_falling_at_release(problem, starts)}") from None
         peak = modal_peak(solve.solution, model.n_dof)
@@ -367,6 +521,23 @@ def optimize_flexible_swing(
     solve = dataclasses.replace(solve, notes=(*solve.notes, *rounds))
     verification.require_agreement(f"{len(rounds)} round(s) of the rising margin: " if len(rounds) > 1 else "")
     return OptimalSwingResult(problem, solve, schedule, verification, grid, time.perf_counter() - started)
+
+
+def _best_verified(problem: FlexibleSwingProblem, solve: op.OptimalSolve) -> str:
+    """What the last mesh's solution is worth on the ordinary path (a clause for the message of a failed run)."""
+    try:
+        verification = op.verify(problem, solve.solution, op.schedule_of(problem, solve.solution))
+    except OptimizationError as exc:
+        return f"the last mesh's optimum does not re-simulate ({exc})"
+    v = verification.swing.head_speed
+    if verification.agrees:
+        return (
+            f"the best verified head speed, on the last mesh, is {v:.6f} m/s (re-simulated), not reported as an optimum"
+        )
+    return (
+        f"the last mesh's optimum re-simulates to {v:.6f} m/s "
+        f"(relative {verification.relative_difference:.1e}): unverified"
+    )
 
 
 def _falling_at_release(problem: FlexibleSwingProblem, starts: dict[str, SwingResult]) -> str:

@@ -393,6 +393,49 @@ def _interval_function(phase: Phase, C: Array, B: Array, tau: Array) -> Any:
     )
 
 
+def _lagrange_slopes(tau: Array, s: float) -> Array:
+    """The derivatives of the Lagrange basis polynomials of the points ``tau`` at s (per unit of tau)."""
+    slopes = np.zeros(len(tau))
+    for j in range(len(tau)):
+        for m in range(len(tau)):
+            if m == j:
+                continue
+            term = 1.0 / (tau[j] - tau[m])
+            for r in range(len(tau)):
+                if r not in (j, m):
+                    term *= (s - tau[r]) / (tau[j] - tau[r])
+            slopes[j] += term
+    return slopes
+
+
+def collocation_defects(
+    phase: PhaseSolution, dynamics: Callable[[Any, Any, Any], Any], at: Sequence[float] = (0.25, 0.5, 0.75)
+) -> Array:
+    """How far each interval's state polynomial is from solving x' = f(x, u, t) between its collocation points.
+
+    Per interval: the largest over the points ``at`` (tau in (0, 1)) and the state components of
+    h |p'(tau) - f(p(tau), u(tau), t)| / scale, with h the interval's length and scale each component's largest
+    magnitude over the phase's nodes (at least 1e-3): an estimate of the local error relative to the state, to
+    say where a mesh needs more intervals (J. T. Betts, *Practical Methods for Optimal Control and Estimation
+    Using Nonlinear Programming*, 2nd ed., SIAM 2010, sec. 4.7).  ``dynamics`` is evaluated on numbers.
+    """
+    scale = np.maximum(np.abs(phase.node_states).max(axis=0), 1e-3)
+    ends = phase.controls if phase.controls_end is None else phase.controls_end
+    weights = [(float(s), _lagrange_weights(phase.tau, float(s)), _lagrange_slopes(phase.tau, float(s))) for s in at]
+    defects = np.zeros(len(phase.controls))
+    for i in range(len(phase.controls)):
+        a, b = phase.node_times[i], phase.node_times[i + 1]
+        h = b - a
+        if h <= 0.0:
+            continue
+        values = np.vstack([phase.node_states[i], phase.point_states[i]])
+        for s, w, dw in weights:
+            u = phase.controls[i] + s * (ends[i] - phase.controls[i])
+            f = np.asarray(dynamics(w @ values, u, a + s * h), dtype=float).reshape(-1)
+            defects[i] = max(defects[i], float(np.max(np.abs(dw @ values - h * f) / scale)))
+    return defects
+
+
 def _lagrange_weights(tau: Array, s: float) -> Array:
     """The Lagrange basis polynomials of the points ``tau`` at s (the state polynomial is their sum with X_j)."""
     weights = np.ones(len(tau))
