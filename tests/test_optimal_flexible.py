@@ -11,7 +11,13 @@ import pytest
 
 from golfswing import optimize
 from golfswing.analysis import optimal as op
-from golfswing.analysis.optimal_flexible import CHECK_POINTS, RISING_MARGIN, FlexibleSwingProblem, with_modes
+from golfswing.analysis.optimal_flexible import (
+    CHECK_POINTS,
+    RISING_FADE_SHARE,
+    RISING_MARGIN,
+    FlexibleSwingProblem,
+    with_modes,
+)
 from golfswing.api import resolve_params
 from golfswing.errors import ParameterError
 
@@ -79,15 +85,18 @@ def test_a_flexible_solve_that_does_not_converge_exits_2_in_one_line(invoke, mon
     assert "IPOPT converged from none of the starts (NW: Maximum_Iterations_Exceeded)" in err
 
 
-def test_the_rising_margin_holds_on_the_free_arcs_and_fades_out_over_the_last_two_intervals():
+def test_the_rising_margin_holds_on_the_free_arcs_and_fades_out_over_a_share_of_the_last_arc_not_of_its_mesh():
     problem = _problem("driver")
     structure = (op.Arc("locked", intervals=4), op.Arc("free", 1.0, intervals=4), op.Arc("free", None, intervals=8))
     transcribed = problem.transcribed(structure)
     middle, last = (next(c for c in p.path if c.name == "head_speed_rising") for p in transcribed.phases[1:])
     assert [middle.lower_at(s) for s in (0.0, 0.5, 1.0)] == [RISING_MARGIN] * 3
-    # impact is d v_h/dt = 0 at the last arc's end: the margin is whole until two intervals (1/4) before it
-    assert last.lower_at(0.7) == RISING_MARGIN and last.lower_at(1.0) == 0.0
-    assert last.lower_at(0.875) == pytest.approx(0.5 * RISING_MARGIN)
+    # impact is d v_h/dt = 0 at the last arc's end: the margin is whole until the fade's share before it
+    assert last.lower_at(1.0 - RISING_FADE_SHARE) == RISING_MARGIN and last.lower_at(1.0) == 0.0
+    assert last.lower_at(1.0 - 0.5 * RISING_FADE_SHARE) == pytest.approx(0.5 * RISING_MARGIN)
+    finer = problem.transcribed(op.refined(structure, 2.0)).phases[-1]
+    rising = next(c for c in finer.path if c.name == "head_speed_rising")
+    assert [rising.lower_at(s) for s in (0.9, 0.95, 0.99)] == [last.lower_at(s) for s in (0.9, 0.95, 0.99)]
     # the NLP holds it at the first node, the 3 Radau points and the 3 check points of each interval
     nlp = op.co.Transcription(transcribed).nlp
     path_rows = [lo for lo, name in zip(nlp.lbg, nlp.g_names) if name == "path"]

@@ -74,10 +74,14 @@ MODAL_BOUND_SHARE = 0.15
 MODAL_BOUND_ACTIVE = 1e-3
 #: First-solve mesh of the free phase (intervals).  Coarse on purpose: the refinement adds intervals where the
 #: defect or the torque asks (:func:`refined_fractions`), and the first mesh is expanded to SX (fast).  It also
-#: sets the rising margin's fade: over the last 2 of these intervals of the last arc, fixed while refining.
 FREE_INTERVALS = 24
 #: d v_h/dt >= this on the free arcs but at the very end (m/s^2): the optimum keeps off a plateau of v_h.
 RISING_MARGIN = 20.0
+#: On the last free arc the margin fades linearly to 0 over this last share of it.  It was 2 intervals of the first
+#: mesh, which made the problem depend on the mesh: on the driver (T = 15 N m) a fade of 1/48 (96 first intervals)
+#: gave 44.7843 m/s, 1/12 (24) 44.84 m/s: a wider fade leaves the last ms before impact freer, where the optimum
+#: ends with a -T pulse.  1/12 of the driver's free phase is about 10 ms.
+RISING_FADE_SHARE = 1.0 / 12.0
 #: Where inside each free interval the path constraints hold besides the collocation points: halfway between
 #: the Radau points of degree 3 (0, 0.155, 0.645, 1).
 CHECK_POINTS = (0.0776, 0.4, 0.8225)
@@ -176,7 +180,7 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
             if arc.wrist == "free":
                 path = [c for c in path if c.name != "head_speed_rising"]
                 if self.criterion == "maximum":
-                    path.append(self._rising(last=k == len(structure) - 1, intervals=arc.intervals))
+                    path.append(self._rising(last=k == len(structure) - 1))
                 if self.criterion == "vertical":
                     path.append(
                         co.PathConstraint(
@@ -193,11 +197,12 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
             )
         return dataclasses.replace(problem, phases=phases)
 
-    def _rising(self, last: bool, intervals: int) -> co.PathConstraint:
-        """d v_h/dt >= the margin on a free arc; on the last one the margin fades out over its last two intervals
-        (impact is d v_h/dt = 0 at its end)."""
+    def _rising(self, last: bool) -> co.PathConstraint:
+        """d v_h/dt >= the margin on a free arc; on the last one the margin fades out over its last
+        ``RISING_FADE_SHARE`` (impact is d v_h/dt = 0 at its end), a share of the arc, not of its mesh, so that
+        refining does not change the problem."""
         margin = self.rising_margin_m_s2
-        fade = min(1.0, 2.0 / max(intervals, 1))
+        fade = RISING_FADE_SHARE
 
         def lower_at(s: float) -> float:
             return margin if not last else margin * min(1.0, max(0.0, (1.0 - s) / fade))

@@ -205,7 +205,12 @@ class OptimalSwingResult:
             if self.baseline is None
             else self.head_speed / self.baseline.best_head_speed_m_s - 1.0,
             "mesh": {
-                "scheme": f"Radau collocation, degree {len(solution.phases[0].tau) - 1}, piecewise-constant controls",
+                "scheme": f"Radau collocation, degree {len(solution.phases[0].tau) - 1}, "
+                + (
+                    "piecewise-linear controls on the free-control arcs"
+                    if any(ph.controls_end is not None for ph in solution.phases)
+                    else "piecewise-constant controls"
+                ),
                 "intervals": self.solve.meshes[-1].intervals,
                 "refinements": [
                     {
