@@ -98,7 +98,8 @@ MARGIN_GROWTH = 4.0
 #: collocation_defects`, at the check points) exceeds this share of the state's scale.  Measured on the driver's
 #: first mesh (96 free intervals): about 1e-6 while locked, 2e-5..2e-3 on the free phase, the largest near impact.
 DEFECT_SPLIT = 1e-3
-#: Refinements before a mesh that has not settled is given up on.
+#: Refinements before a mesh that has not settled is given up on.  Measured on the driver (1 mode, T = 15 N m):
+#: settled to 1e-5 at the 7th (32 -> 316 intervals, the change falling 5e-3 .. 3e-6).
 MAX_REFINEMENTS = 8
 #: IPOPT's start on a refined mesh, from the last mesh's solution: a small barrier and the point left at its bounds
 #: (the bang intervals sit on them).  Measured on the driver (143 free intervals): 36 iterations instead of 55.

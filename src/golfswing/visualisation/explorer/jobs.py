@@ -36,8 +36,8 @@ if TYPE_CHECKING:
 
 log = logging.getLogger("golfswing.explorer")
 
-#: The models the card optimizes.  ``golfswing.optimize`` also takes flexible parameters, but on its default mesh
-#: the flexible problem does not settle yet (issue 11.5: minutes, then exit 2); add "flexible" here once it does.
+#: The models the card optimizes.  ``golfswing.optimize`` also takes flexible parameters and settles on its default
+#: mesh, but in minutes (the driver: 168 CPU-s, 7 refinements; docs/optimal-control.md), too long for the page.
 OPTIMIZABLE_MODELS: tuple[str, ...] = ("rigid",)
 #: The objectives the card offers (``golfswing optimize --objective``), by their label in the page.
 OPTIMIZABLE_OBJECTIVES: dict[str, str] = {"head speed": "head-speed", "carry": "carry"}
