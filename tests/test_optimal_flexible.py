@@ -116,6 +116,7 @@ def small_optimum():
     )
 
 
+@pytest.mark.slow  # the fixture's solve: about 15 CPU-s
 def test_a_small_flexible_optimum_is_refined_where_it_needs_it_verifies_and_beats_the_grid_swings(small_optimum):
     """Re-simulated on the ordinary path to 1e-4, and faster than every PAW swing around the flexible grid's best
     (release 188 deg, +T from 208 deg: 43.8436 m/s by flexible_grid_baseline, 5187 swings)."""
@@ -151,6 +152,7 @@ def test_a_small_flexible_optimum_is_refined_where_it_needs_it_verifies_and_beat
     assert result.head_speed > max(around)
 
 
+@pytest.mark.slow  # the fixture's solve: about 15 CPU-s
 def test_a_mesh_that_does_not_settle_is_refused_with_the_best_verified_value(small_optimum, monkeypatch):
     from golfswing.analysis import optimal_flexible as of
     from golfswing.errors import OptimizationError
@@ -178,7 +180,7 @@ def test_a_failed_robot_solve_says_that_v_h_still_falls_after_the_release(monkey
     def infeasible(*args, **kwargs):
         raise OptimizationError("IPOPT converged from none of the starts (NW: Infeasible_Problem_Detected)")
 
-    monkeypatch.setattr(op, "solve_optimal_swing", infeasible)
+    monkeypatch.setattr(op, "first_solves", infeasible)
     with pytest.raises(OptimizationError) as failure:
         optimize_flexible_swing(resolve_params(None, "robot-club"), n_modes=1, wrist_torque_max_Nm=1.0, baseline=False)
     message = str(failure.value)

@@ -112,6 +112,8 @@ WARM_START = {
     "warm_start_bound_frac": 1e-9,
     "warm_start_mult_bound_push": 1e-9,
 }
+#: A warm start that needs more iterations than this is given up for a cold one (measured: 36-57 on the driver).
+WARM_MAX_ITERATIONS = 300
 
 
 @dataclass(frozen=True)
@@ -393,7 +395,7 @@ def solve_flexible_swing(
     notes = [f"first mesh {meshes[0].intervals} intervals: {-best.objective:.7f} m/s"]
     solution = best
     options = problem.solver_options(on_iteration=reporter.hook)
-    options = dataclasses.replace(options, extra={**options.extra, **WARM_START})
+    warm = dataclasses.replace(options, extra={**options.extra, **WARM_START}, max_iter=WARM_MAX_ITERATIONS)
     settled = False
     for level in range(1, max_refinements + 1):
         fractions, what = refined_fractions(problem, solution, fractions)
@@ -402,11 +404,12 @@ def solve_flexible_swing(
         started = time.perf_counter()
         free = sum(len(f) for p, f in zip(transcribed.phases, fractions) if ":locked" not in p.name)
         expand = problem.expand and free <= EXPAND_UP_TO_INTERVALS
-        attempt = co.solve(
-            on_mesh(transcribed, fractions),
-            co.guess_from_solution(solution),
-            dataclasses.replace(options, expand=expand),
-        )
+        refined = on_mesh(transcribed, fractions)
+        attempt = co.solve(refined, co.guess_from_solution(solution), dataclasses.replace(warm, expand=expand))
+        if not attempt.success:
+            # the small barrier can stall (measured at T = 25 N m: 3000 iterations on 56 intervals): start cold
+            notes.append(f"mesh {level}: the warm start ended {attempt.status}; solved again from IPOPT's own start")
+            attempt = co.solve(refined, co.guess_from_solution(solution), dataclasses.replace(options, expand=expand))
         elapsed = time.perf_counter() - started
         solver_time += elapsed
         if not attempt.success:
@@ -501,7 +504,8 @@ def optimize_flexible_swing(
         except MeshNotSettled as exc:
             raise OptimizationError(f"{exc}; {_best_verified(problem, exc.solve)}") from None
         except OptimizationError as exc:
-            raise OptimizationError(f"{exc}{_falling_at_release(problem, starts)}") from None
+            first = str(exc).startswith("IPOPT converged from none of the starts")
+            raise OptimizationError(f"{exc}{_falling_at_release(problem, starts) if first else ''}") from None
         peak = modal_peak(solve.solution, model.n_dof)
         if peak >= (1.0 - MODAL_BOUND_ACTIVE) * problem.modal_bound:
             raise OptimizationError(
