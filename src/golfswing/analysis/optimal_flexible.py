@@ -73,7 +73,7 @@ MODAL_BOUND_SHARE = 0.15
 #: An optimum within this share of the modal bound rests on it: refused.
 MODAL_BOUND_ACTIVE = 1e-3
 #: First-solve mesh of the free phase (intervals).  Coarse on purpose: the refinement adds intervals where the
-#: defect or the torque asks (:func:`refined_fractions`), and the first mesh is expanded to SX (fast).  It also
+#: defect or the torque asks (:func:`refined_fractions`), and the first mesh is expanded to SX (fast).
 FREE_INTERVALS = 24
 #: d v_h/dt >= this on the free arcs but at the very end (m/s^2): the optimum keeps off a plateau of v_h.
 RISING_MARGIN = 20.0
