@@ -381,3 +381,38 @@ def test_unwritable_outputs_are_refused_before_the_solve(invoke, tmp_path):
         code, out, err = invoke("optimize", option, blocker / name)
         assert code == 2 and out == "" and err.count("\n") == 1 and option in err, err
         assert __import__("time").perf_counter() - started < 5.0  # refused when the command line is read
+
+
+def test_a_varying_stretch_of_a_linear_control_reports_the_range_it_sweeps():
+    """One interval ramping from -5 to +10 N m between two +T bangs reads as varying from -5 to +10, not -5..-5."""
+    from types import SimpleNamespace
+
+    from golfswing.analysis.optimal import Arc
+    from golfswing.analysis.optimal_result import OptimalSwingResult
+
+    T = 15.0
+    times = np.array([0.0, 0.01, 0.02, 0.03])
+    states = np.zeros((4, 4))
+    states[:, 0] = np.radians([170.0, 180.0, 190.0, 200.0])
+    phase = co.PhaseSolution(
+        name="0:free",
+        t0=0.0,
+        t1=0.03,
+        node_times=times,
+        node_states=states,
+        point_times=np.zeros((3, 3)),
+        point_states=np.zeros((3, 3, 4)),
+        controls=np.array([[T, 0.0], [-5.0, 0.0], [T, 0.0]]),
+        tau=np.zeros(4),
+        controls_end=np.array([[T, 0.0], [10.0, 0.0], [T, 0.0]]),
+    )
+    stand_in = SimpleNamespace(
+        problem=SimpleNamespace(wrist_torque_max_Nm=T),
+        solve=SimpleNamespace(solution=SimpleNamespace(phases=[phase])),
+        _arcs=lambda: (Arc("free"),),
+    )
+    rows = OptimalSwingResult.phases(stand_in)  # type: ignore[arg-type]
+    assert [r["kind"] for r in rows] == ["bang", "varying", "bang"]
+    varying = rows[1]
+    assert (varying["wrist_torque_min_Nm"], varying["wrist_torque_max_Nm"]) == (-5.0, 10.0)
+    assert (varying["start_arm_angle_deg"], varying["end_arm_angle_deg"]) == pytest.approx((180.0, 190.0))

@@ -113,6 +113,8 @@ class OptimalSwingResult:
                 if i == len(classes) or classes[i] != classes[start]:
                     row = _phase_row(phase, start, i, "free")
                     torques = phase.controls[start:i, 0]
+                    if phase.controls_end is not None:  # piecewise linear: each interval ends elsewhere than it starts
+                        torques = np.concatenate([torques, phase.controls_end[start:i, 0]])
                     if classes[start] != 0:
                         row.update({"kind": "bang", "wrist_torque_Nm": float(classes[start] * T)})
                     else:
