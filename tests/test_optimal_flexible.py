@@ -178,7 +178,7 @@ def test_a_failed_robot_solve_says_that_v_h_still_falls_after_the_release(monkey
     from golfswing.errors import OptimizationError
 
     def infeasible(*args, **kwargs):
-        raise OptimizationError("IPOPT converged from none of the starts (NW: Infeasible_Problem_Detected)")
+        raise op.NoStartConverged("IPOPT converged from none of the starts (NW: Infeasible_Problem_Detected)")
 
     monkeypatch.setattr(op, "first_solves", infeasible)
     with pytest.raises(OptimizationError) as failure:

@@ -831,6 +831,10 @@ class _Reporter:
         return None if self.progress is None else self.on_iteration
 
 
+class NoStartConverged(OptimizationError):
+    """IPOPT converged from none of the starts on the first mesh (callers may add why the problem is infeasible)."""
+
+
 def first_solves(
     problem: OptimalSwingProblem, starts: dict[str, SwingResult], free_intervals: int, reporter: _Reporter
 ) -> tuple[tuple[Arc, ...], co.OCPSolution, list[StartRecord], float]:
@@ -863,7 +867,7 @@ def first_solves(
             best = solution
     if best is None:
         statuses = ", ".join(f"{r.name}: {r.status}" for r in records)
-        raise OptimizationError(f"IPOPT converged from none of the starts ({statuses})")
+        raise NoStartConverged(f"IPOPT converged from none of the starts ({statuses})")
     return base, best, records, solver_time
 
 

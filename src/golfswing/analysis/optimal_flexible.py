@@ -503,9 +503,8 @@ def optimize_flexible_swing(
             )
         except MeshNotSettled as exc:
             raise OptimizationError(f"{exc}; {_best_verified(problem, exc.solve)}") from None
-        except OptimizationError as exc:
-            first = str(exc).startswith("IPOPT converged from none of the starts")
-            raise OptimizationError(f"{exc}{_falling_at_release(problem, starts) if first else ''}") from None
+        except op.NoStartConverged as exc:
+            raise OptimizationError(f"{exc}{_falling_at_release(problem, starts)}") from None
         peak = modal_peak(solve.solution, model.n_dof)
         if peak >= (1.0 - MODAL_BOUND_ACTIVE) * problem.modal_bound:
             raise OptimizationError(
