@@ -16,6 +16,7 @@ from golfswing.analysis.optimal_flexible import (
     RISING_FADE_SHARE,
     RISING_MARGIN,
     FlexibleSwingProblem,
+    first_free_intervals,
     with_modes,
 )
 from golfswing.api import resolve_params
@@ -65,6 +66,62 @@ def test_with_modes_truncates_the_shaft_and_keeps_its_damping():
     one = with_modes(params, 1)
     assert one.shaft.n_modes == 1 and one.shaft.modal_damping_N_s_m == params.shaft.modal_damping_N_s_m[:1]
     assert with_modes(params, None) is params
+
+
+def test_a_falling_first_arc_lets_v_h_fall_from_the_release_then_rise_with_no_maximum_between():
+    """With ``falling_first`` the free phase is a falling arc (-d v_h/dt >= the margin, faded in from the release
+    and out at its end) and a rising one (faded in from that minimum, out at impact); the default is unchanged."""
+    import dataclasses
+
+    problem = _problem("driver")
+    assert problem.first_structure(24) == op.default_structure(8, 24)
+    falling_problem = dataclasses.replace(problem, falling_first=True)
+    structure = falling_problem.first_structure(24)
+    assert [arc.wrist for arc in structure] == ["locked", "free", "free"]
+    assert [arc.intervals for arc in structure] == [8, 6, 18]
+    falling_arc, rising_arc = falling_problem.transcribed(structure).phases[1:]
+    fall = next(c for c in falling_arc.path if c.name == "head_speed_falling")
+    assert not any(c.name == "head_speed_rising" for c in falling_arc.path)
+    rise = next(c for c in rising_arc.path if c.name == "head_speed_rising")
+    f = RISING_FADE_SHARE
+    assert [fall.lower_at(s) for s in (0.0, f, 0.5, 1.0 - f, 1.0)] == pytest.approx(
+        [0, RISING_MARGIN, RISING_MARGIN, RISING_MARGIN, 0]
+    )
+    assert [rise.lower_at(s) for s in (0.0, 0.5 * f, f, 0.5, 1.0)] == pytest.approx(
+        [0, 0.5 * RISING_MARGIN, RISING_MARGIN, RISING_MARGIN, 0]
+    )
+    # the falling constraint is -d v_h/dt: it holds where v_h falls and fails where it rises
+    sym = falling_problem.symbolic
+    q0, qd0 = falling_problem.model.initial_state()
+    x = [*q0, *qd0]
+    x[falling_problem.model.n_dof] = 5.0  # the arm turning at 5 rad/s
+    rising_value = float(sym.head_acceleration_x(x, [0.0, 75.0], 0.0))
+    assert abs(rising_value) > 1.0 and float(fall.function(x, [0.0, 75.0], 0.0)) == pytest.approx(-rising_value)
+
+
+@pytest.mark.parametrize("preset", ["driver", "robot-club"])
+def test_the_first_mesh_resolves_the_stiffest_shaft_mode_and_stays_coarse_for_one_mode(preset):
+    """8 free intervals per period of the highest mode over the NW swing's free phase: the 2-mode presets get
+    80-110, the 1-mode ones the coarse default (their first mode is slow: 4.3 and 5.7 Hz)."""
+    from golfswing.actuation.wrist import NaturalRelease
+    from golfswing.analysis.optimal_flexible import FREE_INTERVALS, INTERVALS_PER_PERIOD
+    from golfswing.models.flexible import FlexibleSwingModel
+    from golfswing.simulation.swing import simulate_swing
+
+    intervals = {}
+    for modes in (1, 2):
+        problem = _problem(preset)
+        params = with_modes(resolve_params(None, preset), modes)
+        model = FlexibleSwingModel(params)
+        nw = simulate_swing(model, NaturalRelease(), problem.shoulder, params.setup.impact_criterion)
+        free_s = nw.impact.time_s - nw.release.time_s
+        intervals[modes] = first_free_intervals(model, nw)
+        period_s = 1.0 / max(model.frequencies_hz)
+        if modes == 2:
+            assert free_s / intervals[modes] <= period_s / INTERVALS_PER_PERIOD
+            assert free_s / (intervals[modes] - 1) > period_s / INTERVALS_PER_PERIOD  # no more than needed
+    assert intervals[1] == FREE_INTERVALS
+    assert 80 <= intervals[2] <= 110  # measured: driver 84, robot-club 101
 
 
 def test_objectives_the_flexible_model_does_not_solve_are_refused_before_any_solve():
@@ -186,6 +243,82 @@ def test_a_failed_robot_solve_says_that_v_h_still_falls_after_the_release(monkey
     message = str(failure.value)
     assert "\n" not in message and message.startswith("IPOPT converged from none of the starts")
     assert "v_h still falls after the release (NW: released at 0.225 s, lowest v_h at 0.285 s)" in message
+
+
+def test_when_no_start_converges_rising_the_starts_whose_v_h_falls_are_solved_again_falling_first(monkeypatch):
+    """robot-club's NW v_h falls from its release (0.225 s) to 0.285 s: the rising arcs rule it out, the fallback
+    lets v_h fall on a first free arc; by the vertical criterion there is nothing to fall back on."""
+    import dataclasses
+
+    from golfswing.actuation.wrist import NaturalRelease
+    from golfswing.analysis import optimal_flexible as of
+    from golfswing.errors import OptimizationError
+    from golfswing.simulation.swing import simulate_swing
+
+    seen = []
+
+    def solve(problem, starts, **options):
+        seen.append((problem.falling_first, sorted(starts)))
+        if not problem.falling_first:
+            raise op.NoStartConverged("IPOPT converged from none of the starts (NW: Infeasible_Problem_Detected)")
+        return "solved"
+
+    monkeypatch.setattr(of, "solve_flexible_swing", solve)
+    problem = _problem("robot-club")
+    nw = simulate_swing(problem.model, NaturalRelease(), problem.shoulder, "maximum")
+    assert of.lowest_after_release(nw) == pytest.approx(0.285, abs=1e-3)
+    notes: list[str] = []
+    solved, starts, answer = of._solve_rising_or_falling(problem, {"NW": nw}, notes, free_intervals=24)
+    assert answer == "solved" and solved.falling_first and list(starts) == ["NW"]
+    assert seen == [(False, ["NW"]), (True, ["NW"])]
+    assert notes == [
+        "IPOPT converged from none of the starts (NW: Infeasible_Problem_Detected); solved again with v_h falling "
+        "on a first free arc (NW)"
+    ]
+    assert of.falling_arc_ends(nw) == pytest.approx([nw.release.time_s, 0.285, nw.impact.time_s], abs=1e-3)
+    seen.clear()
+    with pytest.raises(OptimizationError, match=r"^IPOPT converged from none of the starts"):
+        of._solve_rising_or_falling(dataclasses.replace(problem, criterion="vertical"), {"NW": nw}, [])
+    assert seen == [(False, ["NW"])]
+
+
+@pytest.mark.slow  # about 40 CPU-s: the rising first solve is infeasible, the falling one and 3 refinements
+def test_robot_club_by_the_maximum_criterion_verifies_with_v_h_falling_first_and_beats_the_paw_swings_around():
+    """robot-club (1 mode, T = 1 N m, settled to 1e-3): infeasible with v_h rising from the release, solved with
+    it falling first (measured: 32 -> 116 intervals, 13.1704 m/s, re-simulated to 1.1e-6).  On the ordinary
+    path v_h falls after the release, turns once, and rises to its first maximum, the impact."""
+    from golfswing.actuation.profiles import parse_torque_spec
+    from golfswing.actuation.wrist import PassiveActiveWrist, WristTorque
+    from golfswing.analysis.optimize import optimize_swing
+    from golfswing.models.flexible import FlexibleSwingModel
+    from golfswing.simulation.swing import simulate_swing
+
+    params = resolve_params(None, "robot-club")
+    result = optimize_swing(
+        params, wrist_torque_max_Nm=1.0, n_modes=1, criterion="maximum", mesh_tolerance=1e-3, baseline=False
+    )
+    assert any("solved again with v_h falling on a first free arc (NW)" in note for note in result.solve.notes)
+    assert [":locked" in phase.name for phase in result.solve.solution.phases] == [True, False, False]
+    check = result.verification
+    assert check.agrees and check.swing.impact.time_s == pytest.approx(result.impact_time, abs=1e-4)
+    assert result.solve.meshes[-1].relative_change < 1e-3
+    history = check.swing.sample(1e-4)
+    free = (history["time_s"] > result.schedule.release_time_s + 1e-3) & (
+        history["time_s"] < check.swing.impact.time_s - 1e-3
+    )
+    t, v = history["time_s"][free], history["head_vx_m_s"][free]
+    step = np.diff(t) > 0
+    rising = np.diff(v)[step] > 0
+    assert not rising[0] and rising[-1]  # falls after the release, rises into the impact
+    assert np.count_nonzero(np.diff(rising.astype(int)) != 0) == 1  # one turn, a minimum: no maximum before impact
+    one_mode = with_modes(params, 1)
+    model, shoulder = FlexibleSwingModel(one_mode), parse_torque_spec(one_mode.setup.shoulder_torque)
+    around = [
+        simulate_swing(model, PassiveActiveWrist(float(r), WristTorque(1.0), float(o)), shoulder, "maximum").head_speed
+        for r in (164, 166, 168)  # 169 deg needs more than T to hold the lock
+        for o in (170, 172, 174, 176)
+    ]
+    assert result.head_speed > max(around) > 12.0
 
 
 def test_the_flexible_grid_baseline_walks_the_chapter2_grid_and_reruns_each_actions_best(monkeypatch):

@@ -836,14 +836,21 @@ class NoStartConverged(OptimizationError):
 
 
 def first_solves(
-    problem: OptimalSwingProblem, starts: dict[str, SwingResult], free_intervals: int, reporter: _Reporter
+    problem: OptimalSwingProblem,
+    starts: dict[str, SwingResult],
+    free_intervals: int,
+    reporter: _Reporter,
+    structure: tuple[Arc, ...] | None = None,
+    arc_ends: Callable[[SwingResult], list[float]] | None = None,
 ) -> tuple[tuple[Arc, ...], co.OCPSolution, list[StartRecord], float]:
-    """Every start on the default structure's first mesh: (that structure, the best solution, the records, the
-    solver time in s).  Raises :class:`~golfswing.errors.OptimizationError` when no start converges."""
+    """Every start on the first mesh of ``structure`` (default: the default structure), each guess's arcs ending
+    at ``arc_ends(swing)`` (default: the release and the impact): (that structure, the best solution, the
+    records, the solver time in s).  Raises :class:`~golfswing.errors.OptimizationError` when no start
+    converges."""
     if not starts:
         raise ValueError("solve_optimal_swing needs at least one start")
     solver_time = 0.0
-    base = default_structure(max(8, free_intervals // 3), free_intervals)
+    base = structure or default_structure(max(8, free_intervals // 3), free_intervals)
     first_problem = co.Transcription(problem.transcribed(base), problem.solver_options(on_iteration=reporter.hook))
     records: list[StartRecord] = []
     best: co.OCPSolution | None = None
@@ -852,8 +859,12 @@ def first_solves(
         reporter.stage(
             "start", f"first mesh ({first_total} intervals), start {k + 1}/{len(starts)}: {name}", k / len(starts)
         )
-        release = swing.release.time_s if swing.release is not None else swing.impact.time_s / 2
-        guess = guess_for(base, Trajectory.of_swing(swing), [release, swing.impact.time_s])
+        if arc_ends is None:
+            release = swing.release.time_s if swing.release is not None else swing.impact.time_s / 2
+            ends = [release, swing.impact.time_s]
+        else:
+            ends = arc_ends(swing)
+        guess = guess_for(base, Trajectory.of_swing(swing), ends)
         started = time.perf_counter()
         solution = first_problem.solve(guess)
         elapsed = time.perf_counter() - started

@@ -6,7 +6,7 @@ impact times, the same starts as :func:`~golfswing.analysis.optimal.solve_optima
 on the generated CasADi equations of the flexible model
 (``golfswing.models.generated.flexible_m<m>_casadi``), whose head velocity
 counts the shaft tip's velocity (eq 3-36), as the flexible ``simulate`` path does.
-Five things differ, each because the shaft vibrates:
+Six things differ, each because the shaft vibrates:
 
 - **the mesh is refined where it needs it, the structure left free**
   (:func:`solve_flexible_swing`): the optimum pumps the shaft with -T pulses
@@ -15,16 +15,22 @@ Five things differ, each because the shaft vibrates:
   stays a control and the intervals with a large collocation defect or a
   torque off its bounds are halved, mesh after mesh;
 
+- **a first mesh that resolves the stiffest mode** (:func:`first_free_intervals`): 8 free intervals per
+  period of the highest shaft mode; a coarser one let the optimizer pump an aliased second mode;
+
 - **the first maximum, with a margin**: the ordinary path's impact by the
   maximum criterion is the *first* maximum of v_h after the release (eq 3-35),
   and a vibrating shaft gives v_h many; every free arc therefore keeps
-  d v_h/dt >= ``rising_margin_m_s2`` (fading to 0 over the last arc's last two
-  intervals, where impact is d v_h/dt = 0) at its first node, its collocation
+  d v_h/dt >= ``rising_margin_m_s2`` (fading to 0 over the last twelfth of the
+  last arc, where impact is d v_h/dt = 0) at its first node, its collocation
   points and ``check_points`` between them, else the optimum rides the
   constraint and d v_h/dt dips below zero between the points (measured: the
   re-simulated impact 72 ms early); :func:`optimize_flexible_swing` solves
   again with a larger margin when the re-simulated impact still comes early
-  (the vertical criterion likewise keeps the club short of vertical);
+  (the vertical criterion likewise keeps the club short of vertical); where v_h still falls after every
+  release the lock allows (robot-club at T = 1 N m), no start converges that way, and the problem is solved
+  again with v_h falling on a first free arc and rising on the next (``falling_first``): the turn between
+  them is a minimum, so the impact is still the first maximum;
 - **continuous torque on free-control arcs**: there the wrist torque is
   piecewise linear and continuous (``control_order=1``), so that d v_h/dt has
   no jumps between the collocation points where the first-maximum constraint
@@ -72,9 +78,16 @@ if TYPE_CHECKING:
 MODAL_BOUND_SHARE = 0.15
 #: An optimum within this share of the modal bound rests on it: refused.
 MODAL_BOUND_ACTIVE = 1e-3
-#: First-solve mesh of the free phase (intervals).  Coarse on purpose: the refinement adds intervals where the
-#: defect or the torque asks (:func:`refined_fractions`), and the first mesh is expanded to SX (fast).
+#: First-solve mesh of the free phase (intervals), at least.  Coarse on purpose: the refinement adds intervals where
+#: the defect or the torque asks (:func:`refined_fractions`), and the first mesh is expanded to SX (fast).
 FREE_INTERVALS = 24
+#: ... and at least this many free intervals per period of the stiffest shaft mode over the NW swing's free phase
+#: (:func:`first_free_intervals`).  A first mesh that does not resolve a mode lets the optimizer pump an aliased
+#: one: measured on the driver with 2 modes (4.3 and 56.4 Hz; 32 first intervals, 2 per period of mode 2), the
+#: 64-interval mesh climbed past 49 m/s before IPOPT gave up, against 44.84 with 1 mode.  8 per period (84 free
+#: intervals on the driver, 2.2 ms each; 101 on robot-club) resolve it; 96 settled robot-club's 2-mode problem at
+#: T = 1 N m, where 24 had not settled with 1 mode.
+INTERVALS_PER_PERIOD = 8
 #: d v_h/dt >= this on the free arcs but at the very end (m/s^2): the optimum keeps off a plateau of v_h.
 RISING_MARGIN = 20.0
 #: On the last free arc the margin fades linearly to 0 over this last share of it.  It was 2 intervals of the first
@@ -85,10 +98,14 @@ RISING_FADE_SHARE = 1.0 / 12.0
 #: Where inside each free interval the path constraints hold besides the collocation points: halfway between
 #: the Radau points of degree 3 (0, 0.155, 0.645, 1).
 CHECK_POINTS = (0.0776, 0.4, 0.8225)
-#: Up to this many free intervals on the first mesh the NLP is expanded to SX (CasADi's ``expand``): measured on
+#: Up to this many free intervals the NLP of a refined mesh is expanded to SX (CasADi's ``expand``): measured on
 #: the driver at 32 intervals, the first solve took 1.4 s of CPU instead of 9.2 s; at 128 the expansion itself took
-#: minutes at a load of 11, so large problems stay MX.
+#: minutes at a load of 11, so large refined problems stay MX.
 EXPAND_UP_TO_INTERVALS = 48
+#: The first mesh is expanded up to this many free intervals: measured on the driver with 2 modes (96 free, 128 in
+#: all, load 2), the expansion took about 30 s and an IPOPT iteration 0.17 s instead of 0.86 s in MX, and the
+#: first solve needs hundreds of them.
+EXPAND_FIRST_UP_TO_INTERVALS = 128
 #: The re-simulated impact counts as early (an earlier maximum of v_h) this much before the optimizer's (s).
 EARLY_IMPACT_S = 1e-4
 #: Solves with a growing rising margin before an early re-simulated impact is given up on, and the growth.
@@ -121,12 +138,24 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
     """The optimal-swing problem on the flexible model (head speed under a wrist-torque bound).
 
     ``modal_bound_m`` bounds each modal amplitude |q_i| (m); None: 15 % of the shaft's length.
+    ``falling_first``: by the maximum criterion, v_h falls on the first free arc and rises on the next ones
+    (:meth:`first_structure`); else it rises from the release on.
     """
 
     modal_bound_m: float | None = None
     rising_margin_m_s2: float = RISING_MARGIN
     check_points: tuple[float, ...] = CHECK_POINTS
     expand: bool = False
+    falling_first: bool = False
+
+    def first_structure(self, free_intervals: int) -> tuple[op.Arc, ...]:
+        """The first mesh's arcs: locked, then free (the default structure); with ``falling_first`` the free
+        phase is two arcs, v_h falling on the first quarter of its intervals and rising on the rest."""
+        locked = op.Arc("locked", intervals=max(8, free_intervals // 3))
+        if not self.falling_first:
+            return (locked, op.Arc("free", intervals=free_intervals))
+        falling = max(4, free_intervals // 4)
+        return (locked, op.Arc("free", intervals=falling), op.Arc("free", intervals=free_intervals - falling))
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -173,6 +202,7 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
         sym, n = self.symbolic, self.model.n_dof
         B = self.modal_bound
         phases = []
+        first_free = next(k for k, arc in enumerate(structure) if arc.wrist == "free")
         for k, (phase, arc) in enumerate(zip(problem.phases, structure)):
             lower = list(phase.state_lower) if phase.state_lower is not None else [-math.inf] * (2 * n)
             upper = list(phase.state_upper) if phase.state_upper is not None else [math.inf] * (2 * n)
@@ -182,8 +212,11 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
             order = phase.control_order
             if arc.wrist == "free":
                 path = [c for c in path if c.name != "head_speed_rising"]
-                if self.criterion == "maximum":
-                    path.append(self._rising(last=k == len(structure) - 1))
+                if self.criterion == "maximum" and self.falling_first and k == first_free:
+                    path.append(self._falling())
+                elif self.criterion == "maximum":
+                    after_fall = self.falling_first and k == first_free + 1
+                    path.append(self._rising(last=k == len(structure) - 1, after_fall=after_fall))
                 if self.criterion == "vertical":
                     path.append(
                         co.PathConstraint(
@@ -200,18 +233,41 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
             )
         return dataclasses.replace(problem, phases=phases)
 
-    def _rising(self, last: bool) -> co.PathConstraint:
+    def _rising(self, last: bool, after_fall: bool = False) -> co.PathConstraint:
         """d v_h/dt >= the margin on a free arc; on the last one the margin fades out over its last
         ``RISING_FADE_SHARE`` (impact is d v_h/dt = 0 at its end), a share of the arc, not of its mesh, so that
-        refining does not change the problem."""
+        refining does not change the problem; after a falling arc it fades in over its first share (v_h turns
+        from falling to rising there)."""
         margin = self.rising_margin_m_s2
         fade = RISING_FADE_SHARE
 
         def lower_at(s: float) -> float:
-            return margin if not last else margin * min(1.0, max(0.0, (1.0 - s) / fade))
+            share = min(1.0, max(0.0, (1.0 - s) / fade)) if last else 1.0
+            if after_fall:
+                share = min(share, max(0.0, s / fade))
+            return margin * share
 
         return co.PathConstraint(
             "head_speed_rising", self.symbolic.head_acceleration_x, 0.0, math.inf, lower_at=lower_at if margin else None
+        )
+
+    def _falling(self) -> co.PathConstraint:
+        """-d v_h/dt >= the margin on the falling arc, faded in from the release and out towards its end over
+        ``RISING_FADE_SHARE`` of it: v_h falls there without an earlier maximum (its turn to rising is a
+        minimum, no impact)."""
+        margin = self.rising_margin_m_s2
+        fade = RISING_FADE_SHARE
+
+        def lower_at(s: float) -> float:
+            return margin * min(1.0, max(0.0, s / fade), max(0.0, (1.0 - s) / fade))
+
+        sym = self.symbolic
+        return co.PathConstraint(
+            "head_speed_falling",
+            lambda x, u, t: -sym.head_acceleration_x(x, u, t),
+            0.0,
+            math.inf,
+            lower_at=lower_at if margin else None,
         )
 
 
@@ -301,6 +357,14 @@ def flexible_grid_baseline(
 # -- the solve --------------------------------------------------------------------------------------------------
 
 
+def first_free_intervals(model: FlexibleSwingModel, nw: SwingResult) -> int:
+    """Free intervals of the first mesh: ``FREE_INTERVALS``, or ``INTERVALS_PER_PERIOD`` per period of the
+    stiffest mode over the NW swing's free phase (release to impact) when that is more."""
+    free_s = nw.impact.time_s - (nw.release.time_s if nw.release is not None else 0.0)
+    highest_hz = max(model.frequencies_hz, default=0.0)
+    return max(FREE_INTERVALS, math.ceil(INTERVALS_PER_PERIOD * highest_hz * free_s))
+
+
 def with_modes(params: FlexibleParams, n_modes: int | None) -> FlexibleParams:
     """The parameters with ``n_modes`` shaft modes (None: as they are)."""
     if n_modes is None or n_modes == params.shaft.n_modes:
@@ -387,7 +451,10 @@ def solve_flexible_swing(
     the objective has not settled after ``max_refinements`` refinements.
     """
     reporter = op._Reporter(progress)
-    base, best, records, solver_time = op.first_solves(problem, starts, free_intervals, reporter)
+    arc_ends = falling_arc_ends if problem.falling_first else None
+    base, best, records, solver_time = op.first_solves(
+        problem, starts, free_intervals, reporter, problem.first_structure(free_intervals), arc_ends
+    )
     transcribed = problem.transcribed(base)
     fractions = [phase.fractions() for phase in transcribed.phases]
     first_time = next(r.time_s for r in records if r.objective == best.objective)
@@ -444,7 +511,7 @@ def optimize_flexible_swing(
     mesh_tolerance: float = 1e-5,
     baseline: bool = True,
     n_modes: int | None = None,
-    free_intervals: int = FREE_INTERVALS,
+    free_intervals: int | None = None,
     modal_bound_m: float | None = None,
     rising_margin_m_s2: float = RISING_MARGIN,
     check_points: tuple[float, ...] = CHECK_POINTS,
@@ -468,17 +535,6 @@ def optimize_flexible_swing(
     model = FlexibleSwingModel(params)
     if shoulder is None:
         shoulder = parse_torque_spec(params.setup.shoulder_torque)
-    problem = FlexibleSwingProblem(
-        params=params,
-        model=model,
-        shoulder=shoulder,
-        wrist_torque_max_Nm=wrist_torque_max_Nm,
-        criterion=criterion,
-        modal_bound_m=modal_bound_m,
-        rising_margin_m_s2=rising_margin_m_s2,
-        check_points=check_points,
-        expand=free_intervals <= EXPAND_UP_TO_INTERVALS,
-    )
     if baseline:
         grid: GridBaseline | None = flexible_grid_baseline(model, shoulder, wrist_torque_max_Nm, criterion)
         # NW and the best grid swing: each first solve of the flexible problem costs tens of seconds
@@ -490,21 +546,34 @@ def optimize_flexible_swing(
             starts = {"NW": simulate_swing(model, NaturalRelease(), shoulder, criterion)}
         except SwingError as exc:
             raise OptimizationError(f"no start: the flexible NW swing does not reach impact ({exc})") from None
+    if free_intervals is None:
+        free_intervals = first_free_intervals(model, starts["NW"])
+    problem = FlexibleSwingProblem(
+        params=params,
+        model=model,
+        shoulder=shoulder,
+        wrist_torque_max_Nm=wrist_torque_max_Nm,
+        criterion=criterion,
+        modal_bound_m=modal_bound_m,
+        rising_margin_m_s2=rising_margin_m_s2,
+        check_points=check_points,
+        expand=free_intervals <= EXPAND_FIRST_UP_TO_INTERVALS,
+    )
     rounds: list[str] = []
+    attempts: list[str] = []  # a solve again with v_h falling first, in words
     for round_number in range(1, MARGIN_ROUNDS + 1):
         try:
-            solve = solve_flexible_swing(
+            problem, starts, solve = _solve_rising_or_falling(
                 problem,
                 starts,
+                attempts,
                 free_intervals=free_intervals,
                 mesh_tolerance=mesh_tolerance,
                 max_refinements=max_refinements,
                 progress=progress,
             )
         except MeshNotSettled as exc:
-            raise OptimizationError(f"{exc}; {_best_verified(problem, exc.solve)}") from None
-        except op.NoStartConverged as exc:
-            raise OptimizationError(f"{exc}{_falling_at_release(problem, starts)}") from None
+            raise OptimizationError(f"{exc}; {_best_verified(exc.solve.problem, exc.solve)}") from None  # type: ignore[arg-type]
         peak = modal_peak(solve.solution, model.n_dof)
         if peak >= (1.0 - MODAL_BOUND_ACTIVE) * problem.modal_bound:
             raise OptimizationError(
@@ -527,9 +596,31 @@ def optimize_flexible_swing(
             break
         # the re-simulated swing met an earlier maximum of v_h: keep d v_h/dt further from zero and solve again
         problem = dataclasses.replace(problem, rising_margin_m_s2=MARGIN_GROWTH * max(problem.rising_margin_m_s2, 1.0))
-    solve = dataclasses.replace(solve, notes=(*solve.notes, *rounds))
+    solve = dataclasses.replace(solve, notes=(*solve.notes, *attempts, *rounds))
     verification.require_agreement(f"{len(rounds)} round(s) of the rising margin: " if len(rounds) > 1 else "")
     return OptimalSwingResult(problem, solve, schedule, verification, grid, time.perf_counter() - started)
+
+
+def _solve_rising_or_falling(
+    problem: FlexibleSwingProblem, starts: dict[str, SwingResult], notes: list[str], **options: Any
+) -> tuple[FlexibleSwingProblem, dict[str, SwingResult], op.OptimalSolve]:
+    """:func:`solve_flexible_swing` with v_h rising from the release on; when no start converges and some
+    start's v_h falls after its release (maximum criterion), again from those starts with v_h falling on a first
+    free arc (``falling_first``), said in ``notes``.  Returns the problem and starts solved, and the solve."""
+    try:
+        return problem, starts, solve_flexible_swing(problem, starts, **options)
+    except op.NoStartConverged as exc:
+        falling = {name: swing for name, swing in starts.items() if lowest_after_release(swing) is not None}
+        if problem.falling_first or problem.criterion != "maximum" or not falling:
+            raise OptimizationError(f"{exc}{_falling_at_release(problem, starts)}") from None
+        notes.append(f"{exc}; solved again with v_h falling on a first free arc ({', '.join(falling)})")
+        problem = dataclasses.replace(problem, falling_first=True)
+        try:
+            return problem, falling, solve_flexible_swing(problem, falling, **options)
+        except op.NoStartConverged as again:
+            raise OptimizationError(
+                f"{exc}{_falling_at_release(problem, starts)}; with v_h falling first: {again}"
+            ) from None
 
 
 def _best_verified(problem: FlexibleSwingProblem, solve: op.OptimalSolve) -> str:
@@ -549,18 +640,33 @@ def _best_verified(problem: FlexibleSwingProblem, solve: op.OptimalSolve) -> str
     )
 
 
+def lowest_after_release(swing: SwingResult) -> float | None:
+    """When v_h is lowest after the release (s), if it still falls for more than 1 ms after it; else None."""
+    if swing.release is None:
+        return None
+    history = swing.sample(5e-4)
+    after = history["time_s"] >= swing.release.time_s
+    lowest = float(history["time_s"][after][int(np.argmin(history["head_vx_m_s"][after]))])
+    return lowest if lowest > swing.release.time_s + 1e-3 else None
+
+
+def falling_arc_ends(swing: SwingResult) -> list[float]:
+    """A start's arc ends for the falling-first structure: the release, v_h's lowest point, the impact (s)."""
+    assert swing.release is not None
+    lowest = lowest_after_release(swing)
+    release = swing.release.time_s
+    return [release, lowest if lowest is not None else release + 1e-3, swing.impact.time_s]
+
+
 def _falling_at_release(problem: FlexibleSwingProblem, starts: dict[str, SwingResult]) -> str:
     """Why a failed solve may be infeasible: the starts whose v_h still falls after their release (a clause)."""
     if problem.criterion != "maximum":
         return ""
     falling = []
     for name, swing in starts.items():
-        if swing.release is None:
-            continue
-        history = swing.sample(5e-4)
-        after = history["time_s"] >= swing.release.time_s
-        lowest = float(history["time_s"][after][int(np.argmin(history["head_vx_m_s"][after]))])
-        if lowest > swing.release.time_s + 1e-3:
+        lowest = lowest_after_release(swing)
+        if lowest is not None:
+            assert swing.release is not None
             falling.append(f"{name}: released at {swing.release.time_s:.3f} s, lowest v_h at {lowest:.3f} s")
     if not falling:
         return ""

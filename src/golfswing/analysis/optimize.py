@@ -146,7 +146,7 @@ def optimize_swing(
     if isinstance(params, NormalizedParams):
         raise ParameterError("optimize: the normalized model (Chapter 4) has no optimal-control problem; use a preset")
     if isinstance(params, FlexibleParams):
-        from golfswing.analysis.optimal_flexible import FREE_INTERVALS, optimize_flexible_swing
+        from golfswing.analysis.optimal_flexible import optimize_flexible_swing
 
         refused = {
             "objective": objective != "head-speed",
@@ -166,7 +166,7 @@ def optimize_swing(
             mesh_tolerance=mesh_tolerance,
             baseline=baseline,
             n_modes=n_modes,
-            free_intervals=free_intervals or FREE_INTERVALS,
+            free_intervals=free_intervals,
             progress=progress,
         )
     if n_modes is not None:
