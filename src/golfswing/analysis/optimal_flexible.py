@@ -151,9 +151,9 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
     def first_structure(self, free_intervals: int) -> tuple[op.Arc, ...]:
         """The first mesh's arcs: locked, then free (the default structure); with ``falling_first`` the free
         phase is two arcs, v_h falling on the first quarter of its intervals and rising on the rest."""
-        locked = op.Arc("locked", intervals=max(8, free_intervals // 3))
+        locked, free = op.default_structure(max(8, free_intervals // 3), free_intervals)
         if not self.falling_first:
-            return (locked, op.Arc("free", intervals=free_intervals))
+            return (locked, free)
         falling = max(4, free_intervals // 4)
         return (locked, op.Arc("free", intervals=falling), op.Arc("free", intervals=free_intervals - falling))
 
