@@ -223,16 +223,24 @@ def radau_scheme(degree: int) -> tuple[Array, Array, Array, Array]:
     tau[-1] = 1.0
     n = degree + 1
     C, D, B = np.zeros((n, n)), np.zeros(n), np.zeros(n)
-    for j in range(n):
-        basis = np.polynomial.Polynomial([1.0])
-        for r in range(n):
-            if r != j:
-                basis = basis * np.polynomial.Polynomial([-tau[r], 1.0]) / (tau[j] - tau[r])
+    for j, basis in enumerate(_lagrange_basis(tau)):
         D[j] = basis(1.0)
         slope = basis.deriv()
         C[j] = slope(tau)
         B[j] = basis.integ()(1.0)
     return tau, C, D, B
+
+
+def _lagrange_basis(tau: Array) -> list[np.polynomial.Polynomial]:
+    """The Lagrange basis polynomials L_j of the points ``tau`` (L_j(tau_r) = 1 if j = r, else 0)."""
+    basis = []
+    for j in range(len(tau)):
+        polynomial = np.polynomial.Polynomial([1.0])
+        for r in range(len(tau)):
+            if r != j:
+                polynomial = polynomial * np.polynomial.Polynomial([-tau[r], 1.0]) / (tau[j] - tau[r])
+        basis.append(polynomial)
+    return basis
 
 
 @dataclass(frozen=True)
@@ -395,17 +403,7 @@ def _interval_function(phase: Phase, C: Array, B: Array, tau: Array) -> Any:
 
 def _lagrange_slopes(tau: Array, s: float) -> Array:
     """The derivatives of the Lagrange basis polynomials of the points ``tau`` at s (per unit of tau)."""
-    slopes = np.zeros(len(tau))
-    for j in range(len(tau)):
-        for m in range(len(tau)):
-            if m == j:
-                continue
-            term = 1.0 / (tau[j] - tau[m])
-            for r in range(len(tau)):
-                if r not in (j, m):
-                    term *= (s - tau[r]) / (tau[j] - tau[r])
-            slopes[j] += term
-    return slopes
+    return np.array([basis.deriv()(s) for basis in _lagrange_basis(tau)])
 
 
 def collocation_defects(
