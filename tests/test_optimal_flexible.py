@@ -55,6 +55,50 @@ def test_the_flexible_transcription_adds_the_first_impact_the_modal_bound_and_co
     assert math.isinf(free.state_lower[op.WRIST])
 
 
+def test_each_modes_bound_stores_the_strain_energy_of_the_first_modes_bound():
+    """|q_i| <= B sqrt(k_1 / k_i): the stiff second mode gets the smaller bound, and at its bound the shaft stores
+    what mode 1 stores at B; the transcription bounds each q_i by its own."""
+    from golfswing.actuation.profiles import parse_torque_spec
+    from golfswing.models.flexible import FlexibleSwingModel
+
+    params = resolve_params(None, "driver")  # its own 2 modes
+    model = FlexibleSwingModel(params)
+    problem = FlexibleSwingProblem(
+        params=params, model=model, shoulder=parse_torque_spec(params.setup.shoulder_torque), wrist_torque_max_Nm=T15
+    )
+    first, second = problem.modal_bounds
+    assert first == pytest.approx(0.15 * params.shaft.length_m)
+    assert second < 0.5 * first
+
+    def energy(mode: int, amplitude: float) -> float:
+        q = np.zeros(model.n_dof)
+        q[2 + mode] = amplitude
+        return model.elastic_energy(q)
+
+    assert energy(1, second) == pytest.approx(energy(0, first), rel=1e-12)
+    for phase in problem.transcribed(op.default_structure(4, 8)).phases:
+        assert phase.state_upper[2:4] == [first, second] and phase.state_lower[2:4] == [-first, -second]
+    assert _problem("driver").modal_bounds == (first,)  # one mode: the one bound, as before
+
+
+def test_with_v_h_falling_first_the_lock_ends_at_or_after_the_natural_release():
+    """The ordinary path refuses a release before the natural one, so on the falling-first problem the lock's last
+    holding torque is <= 0 (a little less, ``NATURAL_RELEASE_SLACK`` x T), once; the rising problem keeps its
+    transcription (and stance-center its own copy of the bound)."""
+    import dataclasses
+
+    def bounds_on_release(problem: FlexibleSwingProblem) -> list[op.co.BoundaryConstraint]:
+        boundary = problem.transcribed(problem.first_structure(8)).boundary
+        return [c for c in boundary if c.name.startswith("release_not_before_natural")]
+
+    problem = _problem("driver")
+    (constraint,) = bounds_on_release(dataclasses.replace(problem, falling_first=True))
+    assert constraint.name == "release_not_before_natural_0"
+    assert constraint.upper == pytest.approx(-op.NATURAL_RELEASE_SLACK * T15) and constraint.lower == -math.inf
+    assert bounds_on_release(problem) == []
+    assert len(bounds_on_release(_problem("driver", "stance-center"))) == 1
+
+
 def test_a_stopper_bounds_the_free_wrist_where_the_parameters_have_one():
     problem = _problem("robot-club")
     free = problem.transcribed(op.default_structure(4, 8)).phases[1]

@@ -36,10 +36,11 @@ Six things differ, each because the shaft vibrates:
   no jumps between the collocation points where the first-maximum constraint
   is checked (measured: with piecewise-constant torque the re-simulated
   impact came 90 ms early, on a dip between two points);
-- **a bound on the modal amplitudes**, |q_i| <= ``modal_bound_m`` (default
-  15 % of the shaft's length): without it the first solves ended on
-  under-resolved meshes with the tip 0.2 m off the shaft's line; an optimum on
-  that bound is refused, never reported;
+- **a bound on the modal amplitudes**, |q_1| <= ``modal_bound_m`` (default
+  15 % of the shaft's length) and each further mode's bound storing the same
+  strain energy (:attr:`FlexibleSwingProblem.modal_bounds`): without it the
+  first solves ended on under-resolved meshes with the tip 0.2 m off the
+  shaft's line; an optimum on a bound is refused, never reported;
 - **the stopper** holds only where the parameters have one (``wrist.stopper``):
   the ``driver`` preset's human wrist may re-cock after the release.
 
@@ -171,10 +172,23 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
 
     @property
     def modal_bound(self) -> float:
-        """|q_i| <= this (m)."""
+        """|q_1| <= this (m): the first mode's bound."""
         if self.modal_bound_m is not None:
             return float(self.modal_bound_m)
         return MODAL_BOUND_SHARE * float(self.params.shaft.length_m)  # type: ignore[attr-defined]
+
+    @cached_property
+    def modal_bounds(self) -> tuple[float, ...]:
+        """|q_i| <= these (m): mode i's bound stores the strain energy mode 1 stores at :attr:`modal_bound`,
+        B sqrt(k_1 / k_i) with k_i mode i's stiffness (the strain energy is diagonal in the modes).  One bound for
+        all would let the stiff mode 2 (driver: 56 Hz, k_2 = 21 k_1) move the tip at omega_2 B, 60 m/s."""
+        n = self.model.n_dof
+        stiffness = []
+        for i in range(2, n):
+            unit = np.zeros(n)
+            unit[i] = 1.0
+            stiffness.append(2.0 * self.model.elastic_energy(unit))
+        return tuple(self.modal_bound * math.sqrt(stiffness[0] / k) for k in stiffness)
 
     @property
     def stopper_angle_rad(self) -> float:
@@ -200,13 +214,13 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
         """The rigid problem's transcription with the shaft's constraints added (module docstring)."""
         problem = op.transcribe(self, structure, degree)
         sym, n = self.symbolic, self.model.n_dof
-        B = self.modal_bound
+        bounds = self.modal_bounds
         phases = []
         first_free = next(k for k, arc in enumerate(structure) if arc.wrist == "free")
         for k, (phase, arc) in enumerate(zip(problem.phases, structure)):
             lower = list(phase.state_lower) if phase.state_lower is not None else [-math.inf] * (2 * n)
             upper = list(phase.state_upper) if phase.state_upper is not None else [math.inf] * (2 * n)
-            for i in range(2, n):
+            for i, B in enumerate(bounds, start=2):
                 lower[i], upper[i] = max(lower[i], -B), min(upper[i], B)
             path = list(phase.path)
             order = phase.control_order
@@ -228,10 +242,22 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
             checks = self.check_points if arc.wrist == "free" else ()
             phases.append(
                 dataclasses.replace(
-                    phase, state_lower=lower, state_upper=upper, path=path, control_order=order, check_points=checks
+                    phase,
+                    state_lower=lower,
+                    state_upper=upper,
+                    path=path,
+                    control_order=order,
+                    check_points=checks,
                 )
             )
-        return dataclasses.replace(problem, phases=phases)
+        boundary = list(problem.boundary)
+        if self.falling_first and self.criterion == "maximum":
+            # measured on the driver with 2 modes, falling first: without it the first mesh solved with the lock
+            # ended at 91 deg and +T from there (50.5 m/s), a release the ordinary path refuses.  Not on the rising
+            # problem, where no measured optimum ended its lock early: there the bound, inactive, still changed
+            # IPOPT's path to another local optimum (driver, 1 mode, first mesh: 44.5197 instead of 44.5628 m/s)
+            boundary.append(op.release_not_before_natural(sym, first_free - 1))
+        return dataclasses.replace(problem, phases=phases, boundary=boundary)
 
     def _rising(self, last: bool, after_fall: bool = False) -> co.PathConstraint:
         """d v_h/dt >= the margin on a free arc; on the last one the margin fades out over its last
@@ -373,11 +399,11 @@ def with_modes(params: FlexibleParams, n_modes: int | None) -> FlexibleParams:
     return dataclasses.replace(params, shaft=shaft)
 
 
-def modal_peak(solution: co.OCPSolution, n_dof: int) -> float:
-    """The largest |q_i| over the solution's nodes and collocation points (m)."""
-    values = [np.abs(p.point_states[:, :, 2:n_dof]).max(initial=0.0) for p in solution.phases]
-    values += [np.abs(p.node_states[:, 2:n_dof]).max(initial=0.0) for p in solution.phases]
-    return float(max(values))
+def modal_peaks(solution: co.OCPSolution, n_dof: int) -> np.ndarray:
+    """Each mode's largest |q_i| over the solution's nodes and collocation points (m)."""
+    peaks = [np.abs(p.point_states[:, :, 2:n_dof]).max(axis=(0, 1), initial=0.0) for p in solution.phases]
+    peaks += [np.abs(p.node_states[:, 2:n_dof]).max(axis=0, initial=0.0) for p in solution.phases]
+    return np.max(peaks, axis=0)
 
 
 class MeshNotSettled(OptimizationError):
@@ -574,12 +600,13 @@ def optimize_flexible_swing(
             )
         except MeshNotSettled as exc:
             raise OptimizationError(f"{exc}; {_best_verified(exc.solve.problem, exc.solve)}") from None  # type: ignore[arg-type]
-        peak = modal_peak(solve.solution, model.n_dof)
-        if peak >= (1.0 - MODAL_BOUND_ACTIVE) * problem.modal_bound:
-            raise OptimizationError(
-                f"the optimum rests on the modal bound |q_i| <= {problem.modal_bound:g} m (reached {peak:.4g} m): "
-                "an artefact of the bound, not reported as an optimum"
-            )
+        peaks = modal_peaks(solve.solution, model.n_dof)
+        for mode, (peak, bound) in enumerate(zip(peaks, problem.modal_bounds), start=1):
+            if peak >= (1.0 - MODAL_BOUND_ACTIVE) * bound:
+                raise OptimizationError(
+                    f"the optimum rests on the modal bound |q_{mode}| <= {bound:g} m (reached {peak:.4g} m): "
+                    "an artefact of the bound, not reported as an optimum"
+                )
         schedule = op.schedule_of(problem, solve.solution)
         verification = op.verify(problem, solve.solution, schedule)
         early = verification.swing.impact.time_s < solve.solution.final_time - EARLY_IMPACT_S
