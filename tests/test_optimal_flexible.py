@@ -81,10 +81,10 @@ def test_each_modes_bound_stores_the_strain_energy_of_the_first_modes_bound():
     assert _problem("driver").modal_bounds == (first,)  # one mode: the one bound, as before
 
 
-def test_with_v_h_falling_first_the_lock_ends_at_or_after_the_natural_release():
-    """The ordinary path refuses a release before the natural one, so on the falling-first problem the lock's last
-    holding torque is <= 0 (a little less, ``NATURAL_RELEASE_SLACK`` x T), once; the rising problem keeps its
-    transcription (and stance-center its own copy of the bound)."""
+def test_with_v_h_falling_first_or_by_the_vertical_criterion_the_lock_ends_at_or_after_the_natural_release():
+    """The ordinary path refuses a release before the natural one, so on the falling-first problem and by the
+    vertical criterion the lock's last holding torque is <= 0 (a little less, ``NATURAL_RELEASE_SLACK`` x T), once;
+    the rising problem keeps its transcription (and stance-center its own copy of the bound)."""
     import dataclasses
 
     def bounds_on_release(problem: FlexibleSwingProblem) -> list[op.co.BoundaryConstraint]:
@@ -97,6 +97,7 @@ def test_with_v_h_falling_first_the_lock_ends_at_or_after_the_natural_release():
     assert constraint.upper == pytest.approx(-op.NATURAL_RELEASE_SLACK * T15) and constraint.lower == -math.inf
     assert bounds_on_release(problem) == []
     assert len(bounds_on_release(_problem("driver", "stance-center"))) == 1
+    assert len(bounds_on_release(_problem("driver", "vertical"))) == 1
 
 
 def test_a_stopper_bounds_the_free_wrist_where_the_parameters_have_one():

@@ -251,11 +251,12 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
                 )
             )
         boundary = list(problem.boundary)
-        if self.falling_first and self.criterion == "maximum":
-            # measured on the driver with 2 modes, falling first: without it the first mesh solved with the lock
-            # ended at 91 deg and +T from there (50.5 m/s), a release the ordinary path refuses.  Not on the rising
-            # problem, where no measured optimum ended its lock early: there the bound, inactive, still changed
-            # IPOPT's path to another local optimum (driver, 1 mode, first mesh: 44.5197 instead of 44.5628 m/s)
+        if (self.falling_first and self.criterion == "maximum") or self.criterion == "vertical":
+            # measured on the driver with 2 modes: without it the first mesh solved with the lock ended at 91 deg
+            # and +T from there (falling first, 50.5 m/s), and at 123 deg by the vertical criterion (77.6 m/s),
+            # releases the ordinary path refuses.  Not on the rising problem, where no measured optimum ended its
+            # lock early: there the bound, inactive, still changed IPOPT's path to another local optimum (driver,
+            # 1 mode, first mesh: 44.5197 instead of 44.5628 m/s)
             boundary.append(op.release_not_before_natural(sym, first_free - 1))
         return dataclasses.replace(problem, phases=phases, boundary=boundary)
 
