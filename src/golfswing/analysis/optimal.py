@@ -140,6 +140,12 @@ class OptimalSwingProblem:
         """The wrist may not cock past its initial angle (rad)."""
         return float(self.model.initial_state()[0][WRIST])
 
+    @property
+    def lock_ends_after_natural_release(self) -> bool:
+        """Whether the lock must end at or after the natural release (:func:`release_not_before_natural`): by the
+        stance-center criterion, whose optimum otherwise released at once (a model's problem may ask it more)."""
+        return self.criterion == "stance-center"
+
     def transcribed(self, structure: Sequence[Arc], degree: int = 3) -> co.Problem:
         """This problem with a given arc structure as a collocation problem (a model's problem may add to it)."""
         return transcribe(self, structure, degree)
@@ -382,7 +388,7 @@ def transcribe(problem: OptimalSwingProblem, structure: Sequence[Arc], degree: i
                 )
             )
         last_lock = arc.wrist == "locked" and k + 1 < len(structure) and structure[k + 1].wrist == "free"
-        if last_lock and problem.criterion == "stance-center":
+        if last_lock and problem.lock_ends_after_natural_release:
             boundary.append(release_not_before_natural(sym, k))
         if arc.ends_at_time_s is not None:
             b = arc.ends_at_time_s
@@ -433,8 +439,9 @@ def transcribe(problem: OptimalSwingProblem, structure: Sequence[Arc], degree: i
 #: The arm keeps at least this rate once the wrist is free (rad/s): the ordinary path stops a swing whose arm
 #: stalls (TorqueTooWeak).  Measured: the robot-club optimum at T = 15 N m by the stance-center criterion braked
 #: the arm with the wrist's reaction after the shoulder trapezoid ended, and its re-simulation stalled at 250.6 deg.
-#: This bound and :func:`release_not_before_natural` hold for the stance-center criterion only, where they were
-#: found needed: with both on every problem, the lampsa-driver problem with the ball at 0.4 m (where neither is
+#: This bound and :func:`release_not_before_natural` hold for the stance-center criterion only on the rigid model,
+#: where they were found needed (the flexible problem asks the second more: its ``lock_ends_after_natural_release``):
+#: with both on every problem, the lampsa-driver problem with the ball at 0.4 m (where neither is
 #: active) ended on its 64-interval mesh at IPOPT's Feasible_Point_Found instead of 50.22837 m/s.
 ARM_RATE_MIN_RAD_S = 0.1
 #: The release comes this share of T past the natural release at least (N m per N m), so that the ordinary path

@@ -242,23 +242,21 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
             checks = self.check_points if arc.wrist == "free" else ()
             phases.append(
                 dataclasses.replace(
-                    phase,
-                    state_lower=lower,
-                    state_upper=upper,
-                    path=path,
-                    control_order=order,
-                    check_points=checks,
+                    phase, state_lower=lower, state_upper=upper, path=path, control_order=order, check_points=checks
                 )
             )
-        boundary = list(problem.boundary)
-        if (self.falling_first and self.criterion == "maximum") or self.criterion == "vertical":
-            # measured on the driver with 2 modes: without it the first mesh solved with the lock ended at 91 deg
-            # and +T from there (falling first, 50.5 m/s), and at 123 deg by the vertical criterion (77.6 m/s),
-            # releases the ordinary path refuses.  Not on the rising problem, where no measured optimum ended its
-            # lock early: there the bound, inactive, still changed IPOPT's path to another local optimum (driver,
-            # 1 mode, first mesh: 44.5197 instead of 44.5628 m/s)
-            boundary.append(op.release_not_before_natural(sym, first_free - 1))
-        return dataclasses.replace(problem, phases=phases, boundary=boundary)
+        return dataclasses.replace(problem, phases=phases)
+
+    @property
+    def lock_ends_after_natural_release(self) -> bool:
+        """Stance-center's bound on the release, and also by the vertical criterion and with v_h falling first.
+
+        Measured on the driver with 2 modes: without it the first mesh solved with the lock ended at 91 deg and
+        +T from there (falling first, 50.5 m/s), and at 123 deg by the vertical criterion (77.6 m/s), releases the
+        ordinary path refuses.  Not on the rising problem, where no measured optimum ended its lock early: there
+        the bound, inactive, still changed IPOPT's path to another local optimum (driver, 1 mode, first mesh:
+        44.5197 instead of 44.5628 m/s)."""
+        return self.criterion in ("stance-center", "vertical") or (self.falling_first and self.criterion == "maximum")
 
     def _rising(self, last: bool, after_fall: bool = False) -> co.PathConstraint:
         """d v_h/dt >= the margin on a free arc; on the last one the margin fades out over its last
