@@ -146,6 +146,32 @@ def test_an_interrupt_inside_a_writer_leaves_the_old_file_and_no_temporary(tmp_p
     assert io.written_files() == []
 
 
+def test_ctrl_c_the_moment_the_temporary_file_is_made_leaves_nothing(tmp_path, monkeypatch):
+    """SIGINT delivered inside mkstemp, after it made the file and before it returned its name (what
+    test_interrupted_robot_while_writing once hit in CI), in the folder's trial write or the file's own: the
+    interrupt still comes, once the file is named, and the file is removed."""
+    import tempfile
+
+    monkeypatch.setattr(io, "_written", [])
+    made = tempfile.mkstemp
+
+    def make_then_ctrl_c(*args, **kwargs):
+        made_file = made(*args, **kwargs)
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(0.05)  # the handler runs here, inside mkstemp, when it is not held
+        return made_file
+
+    monkeypatch.setattr(tempfile, "mkstemp", make_then_ctrl_c)
+    with pytest.raises(KeyboardInterrupt):
+        io.writable_folder(tmp_path)
+    assert files_under(tmp_path) == []
+    monkeypatch.setattr(io, "output_path", lambda path, what="output file": Path(path))  # past the trial write
+    with pytest.raises(KeyboardInterrupt):
+        io.atomic_write_text(tmp_path / "a.txt", "a")
+    assert files_under(tmp_path) == [] and io.written_files() == []
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # the handler is put back
+
+
 def test_ctrl_c_inside_an_extension_import_is_an_interrupt(monkeypatch, capsys):
     # what the run above once hit: matplotlib's Agg backend failing to initialise under Ctrl-C
     from golfswing.cli import main as cli_main

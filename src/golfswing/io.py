@@ -13,8 +13,11 @@ a command runs.
 from __future__ import annotations
 
 import os
+import signal
 import tempfile
-from collections.abc import Callable
+import threading
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 from golfswing.errors import OutputError
@@ -55,12 +58,13 @@ def writable_folder(folder: object, what: str = "output folder", shown: Path | N
     if not os.access(probe, os.W_OK | os.X_OK):
         raise OutputError(f"{what} {named}: cannot write into {probe} (permission denied)")
     try:  # the permission bits do not tell everything (root, read-only and virtual file systems): try it
-        if probe == folder:
-            fd, trial = tempfile.mkstemp(prefix=".golfswing-probe-", dir=probe)
-            os.close(fd)
-            os.unlink(trial)
-        else:
-            os.rmdir(tempfile.mkdtemp(prefix=".golfswing-probe-", dir=probe))
+        with _interrupt_deferred():  # a Ctrl-C between making the trial entry and removing it would leave it
+            if probe == folder:
+                fd, trial = tempfile.mkstemp(prefix=".golfswing-probe-", dir=probe)
+                os.close(fd)
+                os.unlink(trial)
+            else:
+                os.rmdir(tempfile.mkdtemp(prefix=".golfswing-probe-", dir=probe))
     except OSError as exc:
         raise OutputError(f"{what} {named}: cannot write into {probe} ({exc.strerror or exc})") from None
     return folder
@@ -78,8 +82,9 @@ def atomic_write(path: str | Path, write: Callable[[Path], None]) -> Path:
     moving = False
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent)
-        tmp_path = Path(tmp)
+        with _interrupt_deferred():  # a Ctrl-C between making the file and naming it would leave it behind
+            fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent)
+            tmp_path = Path(tmp)
         os.close(fd)
         write(tmp_path)
         os.chmod(tmp_path, 0o666 & ~_umask())  # mkstemp makes the file private; give it the usual mode
@@ -91,11 +96,36 @@ def atomic_write(path: str | Path, write: Callable[[Path], None]) -> Path:
         raise OutputError(f"{path}: cannot write ({exc.strerror or exc})") from None
     finally:
         if tmp_path is not None:
-            if tmp_path.exists():
-                tmp_path.unlink()  # never moved onto path: nothing of it is kept
-            elif moving:  # moved: path is whole, and counted even when Ctrl-C arrived just after the move
-                _written.append(path)
+            with _interrupt_deferred():  # nor one in the middle of the cleanup
+                if tmp_path.exists():
+                    tmp_path.unlink()  # never moved onto path: nothing of it is kept
+                elif moving:  # moved: path is whole, and counted even when Ctrl-C arrived just after the move
+                    _written.append(path)
     return path
+
+
+@contextmanager
+def _interrupt_deferred() -> Iterator[None]:
+    """Hold a SIGINT that arrives inside the block and deliver it to the previous handler at the block's end.
+
+    Only the main thread may set signal handlers (and only it receives KeyboardInterrupt); elsewhere this does
+    nothing.  Seen in CI (one run of many): a Ctrl-C sent the moment the temporary file appeared left it behind.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    held: list[int] = []
+    previous = signal.getsignal(signal.SIGINT)
+    if previous is None:  # a handler not set from Python: leave it alone
+        yield
+        return
+    signal.signal(signal.SIGINT, lambda number, frame: held.append(number))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        if held and callable(previous):
+            previous(signal.SIGINT, None)
 
 
 def atomic_write_text(path: str | Path, text: str) -> Path:
