@@ -146,12 +146,15 @@ def test_an_interrupt_inside_a_writer_leaves_the_old_file_and_no_temporary(tmp_p
     assert io.written_files() == []
 
 
-def test_ctrl_c_the_moment_the_temporary_file_is_made_leaves_nothing(tmp_path, monkeypatch):
+def test_ctrl_c_the_moment_the_temporary_file_is_made_leaves_nothing(tmp_path, monkeypatch, request):
     """SIGINT delivered inside mkstemp, after it made the file and before it returned its name (what
     test_interrupted_robot_while_writing once hit in CI), in the folder's trial write or the file's own: the
     interrupt still comes, once the file is named, and the file is removed."""
     import tempfile
 
+    # Python's own handler, as in the command-line process (in CI an earlier test had left another in place)
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    request.addfinalizer(lambda: signal.signal(signal.SIGINT, previous))
     monkeypatch.setattr(io, "_written", [])
     made = tempfile.mkstemp
 
