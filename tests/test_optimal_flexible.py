@@ -44,7 +44,8 @@ def test_the_flexible_transcription_adds_the_first_impact_the_modal_bound_and_co
     problem = _problem("driver", criterion)
     phases = problem.transcribed(op.default_structure(4, 8)).phases
     locked, free = phases
-    bound = 0.15 * problem.params.shaft.length_m
+    bound = 0.15 * problem.params.shaft.length_m * problem.validity_scale
+    assert 0.5 < problem.validity_scale < 1.0  # the driver's 1-mode box loses a tenth of its inertia before 15 %
     for phase in phases:
         assert phase.state_lower[2] == -bound and phase.state_upper[2] == bound  # q_1 only
         assert all(math.isinf(v) for v in (*phase.state_upper[:2], *phase.state_upper[3:]))
@@ -67,7 +68,7 @@ def test_each_modes_bound_stores_the_strain_energy_of_the_first_modes_bound():
         params=params, model=model, shoulder=parse_torque_spec(params.setup.shoulder_torque), wrist_torque_max_Nm=T15
     )
     first, second = problem.modal_bounds
-    assert first == pytest.approx(0.15 * params.shaft.length_m)
+    assert first == pytest.approx(0.15 * params.shaft.length_m * problem.validity_scale)
     assert second < 0.5 * first
 
     def energy(mode: int, amplitude: float) -> float:
@@ -78,7 +79,53 @@ def test_each_modes_bound_stores_the_strain_energy_of_the_first_modes_bound():
     assert energy(1, second) == pytest.approx(energy(0, first), rel=1e-12)
     for phase in problem.transcribed(op.default_structure(4, 8)).phases:
         assert phase.state_upper[2:4] == [first, second] and phase.state_lower[2:4] == [-first, -second]
-    assert _problem("driver").modal_bounds == (first,)  # one mode: the one bound, as before
+    one = _problem("driver")
+    assert one.modal_bounds == (0.15 * params.shaft.length_m * one.validity_scale,)  # one mode: the one bound
+
+
+def test_the_modal_bounds_keep_a_tenth_of_the_weakest_inertia_where_the_truncated_model_loses_it():
+    """The second-order kinetic energy loses definiteness at large deflection (driver, 2 modes: at |q_1| of
+    about 0.073 m); the bounds shrink so that every corner of their box keeps the mass matrix's smallest
+    eigenvalue at a tenth of the straight club's or more, the next 0.5 % step does not, and where the whole
+    box keeps it (robot-club, 1 and 2 modes) the bounds are as they were."""
+    from golfswing.actuation.profiles import parse_torque_spec
+    from golfswing.analysis.optimal_flexible import INERTIA_SHARE_MIN, MODAL_BOUND_SHARE
+    from golfswing.models.flexible import FlexibleSwingModel
+
+    def problem(preset: str, modes: int) -> FlexibleSwingProblem:
+        params = with_modes(resolve_params(None, preset), modes)
+        return FlexibleSwingProblem(
+            params=params,
+            model=FlexibleSwingModel(params),
+            shoulder=parse_torque_spec(params.setup.shoulder_torque),
+            wrist_torque_max_Nm=T15,
+        )
+
+    driver = problem("driver", 2)
+    model = driver.model
+    straight = np.array([0.3, -1.2, 0.0, 0.0])
+    assert model.inertia_share(straight) == pytest.approx(1.0, rel=1e-12)
+    assert model.inertia_share(np.array([0.3, -1.2, 0.1, 0.0])) < 0.0  # indefinite: no longer a mass matrix
+    assert np.linalg.eigvalsh(model.mass_matrix(np.array([0.3, -1.2, -0.1, 0.0])))[0] < 0.0
+    scale = driver.validity_scale
+    assert 0.2 < scale < 0.6
+    bounds = np.array(driver.modal_bounds)
+    wrists = np.radians(np.arange(-180.0, 180.0, 15.0))
+
+    def weakest(at: np.ndarray) -> float:
+        return min(
+            model.inertia_share(np.array([0.0, beta, s1 * at[0], s2 * at[1]]))
+            for beta in wrists
+            for s1 in (-1, 1)
+            for s2 in (-1, 1)
+        )
+
+    assert weakest(bounds) >= INERTIA_SHARE_MIN
+    assert weakest(bounds * (scale + 0.005) / scale) < INERTIA_SHARE_MIN
+    for modes in (1, 2):
+        club = problem("robot-club", modes)
+        assert club.validity_scale == 1.0
+        assert club.modal_bounds[0] == pytest.approx(MODAL_BOUND_SHARE * club.params.shaft.length_m)
 
 
 def test_with_v_h_falling_first_or_by_the_vertical_criterion_the_lock_ends_at_or_after_the_natural_release():

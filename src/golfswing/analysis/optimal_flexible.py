@@ -40,7 +40,9 @@ Six things differ, each because the shaft vibrates:
   15 % of the shaft's length) and each further mode's bound storing the same
   strain energy (:attr:`FlexibleSwingProblem.modal_bounds`): without it the
   first solves ended on under-resolved meshes with the tip 0.2 m off the
-  shaft's line; an optimum on a bound is refused, never reported;
+  shaft's line; all of them shrunk to where the second-order model's mass
+  matrix keeps a tenth of its weakest inertia (:attr:`FlexibleSwingProblem.validity_scale`);
+  an optimum on a bound is refused, never reported;
 - **the stopper** holds only where the parameters have one (``wrist.stopper``):
   the ``driver`` preset's human wrist may re-cock after the release.
 
@@ -77,6 +79,11 @@ if TYPE_CHECKING:
 
 #: The default bound on each modal amplitude, as a share of the shaft's length.
 MODAL_BOUND_SHARE = 0.15
+#: The modal bounds keep the mass matrix's weakest inertia at this share of the straight club's or more
+#: (:attr:`FlexibleSwingProblem.validity_scale`): a tenth lets the free wrist's fastest mode run at most about
+#: sqrt(10) = 3.2 times its frequency.  It leaves robot-club's bounds as they were (1 and 2 modes) and the driver's
+#: 1-mode optimum inside (|q_1| = 0.080 m, where the share is 0.47; its bound 0.105 m instead of 0.1275 m).
+INERTIA_SHARE_MIN = 0.1
 #: An optimum within this share of the modal bound rests on it: refused.
 MODAL_BOUND_ACTIVE = 1e-3
 #: First-solve mesh of the free phase (intervals), at least.  Coarse on purpose: the refinement adds intervals where
@@ -138,7 +145,8 @@ WARM_MAX_ITERATIONS = 300
 class FlexibleSwingProblem(op.OptimalSwingProblem):
     """The optimal-swing problem on the flexible model (head speed under a wrist-torque bound).
 
-    ``modal_bound_m`` bounds each modal amplitude |q_i| (m); None: 15 % of the shaft's length.
+    ``modal_bound_m`` bounds the first modal amplitude |q_1| (m) before the shrinking to the model's validity
+    (:attr:`validity_scale`, the same for a bound given); None: 15 % of the shaft's length.
     ``falling_first``: by the maximum criterion, v_h falls on the first free arc and rises on the next ones
     (:meth:`first_structure`); else it rises from the release on.
     """
@@ -180,8 +188,13 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
     @cached_property
     def modal_bounds(self) -> tuple[float, ...]:
         """|q_i| <= these (m): mode i's bound stores the strain energy mode 1 stores at :attr:`modal_bound`,
-        B sqrt(k_1 / k_i) with k_i mode i's stiffness (the strain energy is diagonal in the modes).  One bound for
-        all would let the stiff mode 2 (driver: 56 Hz, k_2 = 21 k_1) move the tip at omega_2 B, 60 m/s."""
+        B sqrt(k_1 / k_i) with k_i mode i's stiffness (the strain energy is diagonal in the modes), all scaled by
+        :attr:`validity_scale`.  One bound for all would let the stiff mode 2 (driver: 56 Hz, k_2 = 21 k_1) move
+        the tip at omega_2 B, 60 m/s."""
+        return tuple(self.validity_scale * bound for bound in self._energy_bounds)
+
+    @cached_property
+    def _energy_bounds(self) -> tuple[float, ...]:
         n = self.model.n_dof
         stiffness = []
         for i in range(2, n):
@@ -189,6 +202,19 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
             unit[i] = 1.0
             stiffness.append(2.0 * self.model.elastic_energy(unit))
         return tuple(self.modal_bound * math.sqrt(stiffness[0] / k) for k in stiffness)
+
+    @cached_property
+    def validity_scale(self) -> float:
+        """The share of the equal-energy bounds the shaft may use: the largest (to 0.5 %) whose every corner keeps
+        the mass matrix's weakest inertia at ``INERTIA_SHARE_MIN`` of the straight club's or more
+        (:meth:`~golfswing.models.flexible.FlexibleSwingModel.valid_deflection_scale`); 1 where the whole box does.
+
+        The kinetic energy is truncated at second order, and past this the optimum moves into a model that is
+        no longer one.  Measured on the driver with 2 modes and the bound at 15 % of the shaft: the optimum
+        reached |q_1| = 0.070 m, where that inertia was 3 % of the straight club's and the free wrist's fastest
+        mode ran at 465 Hz instead of 105 Hz; the mesh did not resolve it, and the re-simulated impact came
+        85 ms early.  Driver: 0.385 with 2 modes, 0.82 with 1; robot-club: 1."""
+        return self.model.valid_deflection_scale(np.array(self._energy_bounds), INERTIA_SHARE_MIN)
 
     @property
     def stopper_angle_rad(self) -> float:
@@ -602,8 +628,13 @@ def optimize_flexible_swing(
         peaks = modal_peaks(solve.solution, model.n_dof)
         for mode, (peak, bound) in enumerate(zip(peaks, problem.modal_bounds), start=1):
             if peak >= (1.0 - MODAL_BOUND_ACTIVE) * bound:
+                where = (
+                    f", where the model keeps {INERTIA_SHARE_MIN:.0%} of its weakest inertia"
+                    if problem.validity_scale < 1.0
+                    else ""
+                )
                 raise OptimizationError(
-                    f"the optimum rests on the modal bound |q_{mode}| <= {bound:g} m (reached {peak:.4g} m): "
+                    f"the optimum rests on the modal bound |q_{mode}| <= {bound:g} m{where} (reached {peak:.4g} m): "
                     "an artefact of the bound, not reported as an optimum"
                 )
         schedule = op.schedule_of(problem, solve.solution)

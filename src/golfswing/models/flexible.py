@@ -166,6 +166,32 @@ class FlexibleSwingModel(SwingModel):
         """u(a3) = 1/2 int y'^2, how far the bent tip moved back along the shaft (m)."""
         return float(self.equations.extras(np.asarray(q, float), self.p)[1])
 
+    def inertia_share(self, q: Vector) -> float:
+        """The mass matrix's smallest eigenvalue at ``q`` over the undeflected club's at the same angles.
+
+        The kinetic energy is truncated at second order in the modal amplitudes (docs/flexible-model.md), so at
+        large deflections the mass matrix loses its weakest inertia and then its definiteness: 1 at no deflection,
+        0 where the model stops being a model (measured on the driver with 2 modes at |q_1| of about 0.073 m).
+        """
+        q = np.asarray(q, float)
+        straight = q.copy()
+        straight[2:] = 0.0
+        return float(np.linalg.eigvalsh(self.mass_matrix(q))[0] / np.linalg.eigvalsh(self.mass_matrix(straight))[0])
+
+    def valid_deflection_scale(self, amplitudes: Vector, share: float, steps: int = 200) -> float:
+        """The largest s <= 1 (to 1/``steps``) such that every corner of the box |q_i| <= s ``amplitudes``
+        keeps :meth:`inertia_share` >= ``share`` at every wrist angle (15 deg apart; the mass matrix depends on
+        the angles through the wrist angle only).  0 when even the smallest step falls short."""
+        corners = np.array(np.meshgrid(*[(-1.0, 1.0)] * self.n_modes)).reshape(self.n_modes, -1).T
+        wrists = np.radians(np.arange(-180.0, 180.0, 15.0))
+        for k in range(1, steps + 1):
+            s = k / steps
+            for corner in corners:
+                for beta in wrists:
+                    if self.inertia_share(np.array([0.0, beta, *(s * corner * amplitudes)])) < share:
+                        return (k - 1) / steps
+        return 1.0
+
     @cached_property
     def frequencies_hz(self) -> tuple[float, ...]:
         return tuple(float(f) for f in self.modes.frequency_hz)
