@@ -5,6 +5,7 @@ options refused for it, a solve that does not converge exiting 2, and a small ve
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -299,6 +300,35 @@ def test_a_small_flexible_optimum_is_refined_where_it_needs_it_verifies_and_beat
     ]
     assert max(around) == pytest.approx(43.8436, abs=1e-4)
     assert result.head_speed > max(around)
+
+
+@pytest.mark.slow  # about 15 CPU-s: the first mesh and one refinement
+def test_an_optimum_on_the_modal_bound_on_two_meshes_in_a_row_is_refused_there_with_its_verified_value():
+    """The driver's 1-mode optimum bends the shaft to |q_1| = 0.080 m; held to 0.06 m (the NW swing reaches
+    0.038 m) it rests on that bound on the first mesh and the next, and the run stops there (not after the
+    refinements that would settle it) with exit 2's one line: the bound, the mode, and what the bounded swing
+    re-simulates to."""
+    from golfswing.analysis.optimal_flexible import optimize_flexible_swing
+    from golfswing.errors import OptimizationError
+
+    stages = []
+    with pytest.raises(OptimizationError) as refused:
+        optimize_flexible_swing(
+            resolve_params(None, "driver"),
+            wrist_torque_max_Nm=T15,
+            n_modes=1,
+            modal_bound_m=0.06,
+            mesh_tolerance=1e-9,  # no mesh would settle: only the bound stops the run
+            baseline=False,
+            progress=lambda p: stages.append(p.message) if p.stage == "mesh" and p.iteration is None else None,
+        )
+    message = str(refused.value)
+    assert message.startswith("the optimum rests on the modal bound |q_1| <= 0.06 m (reached 0.06")
+    assert "where the model keeps" not in message  # a bound inside the model's validity is the user's own
+    assert len(stages) == 1 and "refined mesh 1 " in stages[0]
+    assert "\n" not in message
+    verified = re.search(r"the best verified head speed, on the last mesh, is ([0-9.]+) m/s \(re-simulated\)", message)
+    assert verified is not None and 40.0 < float(verified.group(1)) < 44.8433817  # below the unbounded optimum
 
 
 @pytest.mark.slow  # the fixture's solve: about 15 CPU-s

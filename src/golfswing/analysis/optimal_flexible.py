@@ -431,6 +431,36 @@ def modal_peaks(solution: co.OCPSolution, n_dof: int) -> np.ndarray:
     return np.max(peaks, axis=0)
 
 
+def bound_reached(problem: FlexibleSwingProblem, solution: co.OCPSolution) -> tuple[int, float, float] | None:
+    """The first mode whose amplitude rests on its bound (within ``MODAL_BOUND_ACTIVE``), as (mode from 1, bound,
+    peak) in m; None when every mode stays inside."""
+    peaks = modal_peaks(solution, problem.model.n_dof)
+    for mode, (peak, bound) in enumerate(zip(peaks, problem.modal_bounds), start=1):
+        if peak >= (1.0 - MODAL_BOUND_ACTIVE) * bound:
+            return mode, float(bound), float(peak)
+    return None
+
+
+class RestsOnModalBound(OptimizationError):
+    """The optimum rests on the same mode's bound on two meshes in a row, or on the last one; ``solve`` holds
+    the last mesh's solve."""
+
+    def __init__(
+        self, problem: FlexibleSwingProblem, reached: tuple[int, float, float], solve: op.OptimalSolve
+    ) -> None:
+        mode, bound, peak = reached
+        where = (
+            f", where the model keeps {INERTIA_SHARE_MIN:.0%} of its weakest inertia"
+            if problem.validity_scale < 1.0
+            else ""
+        )
+        super().__init__(
+            f"the optimum rests on the modal bound |q_{mode}| <= {bound:g} m{where} (reached {peak:.4g} m on "
+            f"{solve.meshes[-1].intervals} intervals), an artefact of the bound"
+        )
+        self.solve = solve
+
+
 class MeshNotSettled(OptimizationError):
     """The objective still changed by more than the tolerance on the last mesh allowed; ``solve`` holds that mesh."""
 
@@ -515,6 +545,7 @@ def solve_flexible_swing(
     options = problem.solver_options(on_iteration=reporter.hook)
     warm = dataclasses.replace(options, extra={**options.extra, **WARM_START}, max_iter=WARM_MAX_ITERATIONS)
     settled = False
+    on_bound = bound_reached(problem, best)
     for level in range(1, max_refinements + 1):
         fractions, what = refined_fractions(problem, solution, fractions)
         total = sum(len(f) for f in fractions)
@@ -538,12 +569,17 @@ def solve_flexible_swing(
         meshes.append(op.MeshRecord(total, attempt.objective, change, attempt.status, elapsed))
         notes.append(f"mesh {level}, {what}: {total} intervals, {-attempt.objective:.7f} m/s (change {change:.1e})")
         solution = attempt
+        was_on_bound, on_bound = on_bound, bound_reached(problem, solution)
         if change < mesh_tolerance:
             settled = True
             break
+        if on_bound is not None and was_on_bound is not None and on_bound[0] == was_on_bound[0]:
+            break  # two meshes in a row on the same mode's bound: refining does not take it off (measured)
     solve = op.OptimalSolve(
         problem, solution, base, best, tuple(records), tuple(meshes), solver_time, False, tuple(notes)
     )
+    if on_bound is not None:
+        raise RestsOnModalBound(problem, on_bound, solve)
     if not settled:
         raise MeshNotSettled(
             f"the objective did not settle to {mesh_tolerance:g} relative in {max_refinements} mesh refinements "
@@ -623,20 +659,8 @@ def optimize_flexible_swing(
                 max_refinements=max_refinements,
                 progress=progress,
             )
-        except MeshNotSettled as exc:
+        except (MeshNotSettled, RestsOnModalBound) as exc:
             raise OptimizationError(f"{exc}; {_best_verified(exc.solve.problem, exc.solve)}") from None  # type: ignore[arg-type]
-        peaks = modal_peaks(solve.solution, model.n_dof)
-        for mode, (peak, bound) in enumerate(zip(peaks, problem.modal_bounds), start=1):
-            if peak >= (1.0 - MODAL_BOUND_ACTIVE) * bound:
-                where = (
-                    f", where the model keeps {INERTIA_SHARE_MIN:.0%} of its weakest inertia"
-                    if problem.validity_scale < 1.0
-                    else ""
-                )
-                raise OptimizationError(
-                    f"the optimum rests on the modal bound |q_{mode}| <= {bound:g} m{where} (reached {peak:.4g} m): "
-                    "an artefact of the bound, not reported as an optimum"
-                )
         schedule = op.schedule_of(problem, solve.solution)
         verification = op.verify(problem, solve.solution, schedule)
         early = verification.swing.impact.time_s < solve.solution.final_time - EARLY_IMPACT_S
