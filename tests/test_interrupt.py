@@ -175,6 +175,47 @@ def test_ctrl_c_the_moment_the_temporary_file_is_made_leaves_nothing(tmp_path, m
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # the handler is put back
 
 
+def test_a_held_ctrl_c_goes_to_whatever_handler_was_in_place(tmp_path, monkeypatch, request):
+    """Held inside mkstemp and raised again at the block's end under the previous handler: ignored it stays
+    ignored (the file is written), and under the default action it ends a child process by SIGINT (before, the
+    held signal was dropped and the process went on).  The default action runs no cleanup, held or not; the
+    command line has Python's handler, which does."""
+    import subprocess
+    import sys
+    import tempfile
+
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    request.addfinalizer(lambda: signal.signal(signal.SIGINT, previous))
+    monkeypatch.setattr(io, "_written", [])
+    made = tempfile.mkstemp
+
+    def make_then_ctrl_c(*args, **kwargs):
+        made_file = made(*args, **kwargs)
+        os.kill(os.getpid(), signal.SIGINT)
+        return made_file
+
+    monkeypatch.setattr(tempfile, "mkstemp", make_then_ctrl_c)
+    monkeypatch.setattr(io, "output_path", lambda path, what="output file": Path(path))
+    io.atomic_write_text(tmp_path / "a.txt", "a")
+    assert (tmp_path / "a.txt").read_text() == "a" and files_under(tmp_path) == [tmp_path / "a.txt"]
+    assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+    child = (
+        "import os, signal, tempfile\n"
+        "from golfswing import io\n"
+        "signal.signal(signal.SIGINT, signal.SIG_DFL)\n"
+        "made = tempfile.mkstemp\n"
+        "def make(*a, **k):\n"
+        "    f = made(*a, **k)\n"
+        "    os.kill(os.getpid(), signal.SIGINT)\n"
+        "    return f\n"
+        "tempfile.mkstemp = make\n"
+        f"io.atomic_write_text({str(tmp_path / 'b' / 'b.txt')!r}, 'b')\n"
+        "print('not reached')\n"
+    )
+    run = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True, timeout=60)
+    assert run.returncode == -signal.SIGINT and "not reached" not in run.stdout
+
+
 def test_ctrl_c_inside_an_extension_import_is_an_interrupt(monkeypatch, capsys):
     # what the run above once hit: matplotlib's Agg backend failing to initialise under Ctrl-C
     from golfswing.cli import main as cli_main

@@ -106,26 +106,25 @@ def atomic_write(path: str | Path, write: Callable[[Path], None]) -> Path:
 
 @contextmanager
 def _interrupt_deferred() -> Iterator[None]:
-    """Hold a SIGINT that arrives inside the block and deliver it to the previous handler at the block's end.
+    """Hold a SIGINT that arrives inside the block and raise it again at the block's end, under the previous
+    handler, whatever it is (Python's KeyboardInterrupt, the default's termination, or ignored).
 
-    Only the main thread may set signal handlers (and only it receives KeyboardInterrupt); elsewhere this does
-    nothing.  Seen in CI (one run of many): a Ctrl-C sent the moment the temporary file appeared left it behind.
+    Only the main thread may set signal handlers (and only it receives KeyboardInterrupt), and a handler not set
+    from Python (None) cannot be put back: there this does nothing.  Seen in CI (one run of many): a Ctrl-C sent
+    the moment the temporary file appeared left it behind.
     """
-    if threading.current_thread() is not threading.main_thread():
+    previous = signal.getsignal(signal.SIGINT)
+    if threading.current_thread() is not threading.main_thread() or previous is None:
         yield
         return
     held: list[int] = []
-    previous = signal.getsignal(signal.SIGINT)
-    if previous is None:  # a handler not set from Python: leave it alone
-        yield
-        return
     signal.signal(signal.SIGINT, lambda number, frame: held.append(number))
     try:
         yield
     finally:
         signal.signal(signal.SIGINT, previous)
-        if held and callable(previous):
-            previous(signal.SIGINT, None)
+        if held:
+            signal.raise_signal(signal.SIGINT)
 
 
 def atomic_write_text(path: str | Path, text: str) -> Path:
