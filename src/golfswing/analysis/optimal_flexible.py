@@ -574,7 +574,9 @@ def solve_flexible_swing(
             settled = True
             break
         if on_bound is not None and was_on_bound is not None and on_bound[0] == was_on_bound[0]:
-            break  # two meshes in a row on the same mode's bound: refining does not take it off (measured)
+            # two meshes in a row on the same mode's bound: measured on the driver's 2 modes, it was still there
+            # on the settled 5th refinement, 24 min later
+            break
     solve = op.OptimalSolve(
         problem, solution, base, best, tuple(records), tuple(meshes), solver_time, False, tuple(notes)
     )
