@@ -14,6 +14,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -146,25 +147,30 @@ def test_an_interrupt_inside_a_writer_leaves_the_old_file_and_no_temporary(tmp_p
     assert io.written_files() == []
 
 
-def test_ctrl_c_the_moment_the_temporary_file_is_made_leaves_nothing(tmp_path, monkeypatch, request):
-    """SIGINT delivered inside mkstemp, after it made the file and before it returned its name (what
-    test_interrupted_robot_while_writing once hit in CI), in the folder's trial write or the file's own: the
-    interrupt still comes, once the file is named, and the file is removed."""
+def _ctrl_c_inside_mkstemp(handler: Any, monkeypatch: pytest.MonkeyPatch, request: pytest.FixtureRequest) -> None:
+    """``handler`` for SIGINT until the test ends, and tempfile.mkstemp sending SIGINT once it has made its file."""
     import tempfile
 
-    # Python's own handler, as in the command-line process (in CI an earlier test had left another in place)
-    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    previous = signal.signal(signal.SIGINT, handler)
     request.addfinalizer(lambda: signal.signal(signal.SIGINT, previous))
     monkeypatch.setattr(io, "_written", [])
     made = tempfile.mkstemp
 
-    def make_then_ctrl_c(*args, **kwargs):
+    def make_then_ctrl_c(*args: Any, **kwargs: Any) -> Any:
         made_file = made(*args, **kwargs)
         os.kill(os.getpid(), signal.SIGINT)
-        time.sleep(0.05)  # the handler runs here, inside mkstemp, when it is not held
+        time.sleep(0.05)  # a handler not held runs here, inside mkstemp
         return made_file
 
     monkeypatch.setattr(tempfile, "mkstemp", make_then_ctrl_c)
+
+
+def test_ctrl_c_the_moment_the_temporary_file_is_made_leaves_nothing(tmp_path, monkeypatch, request):
+    """SIGINT delivered inside mkstemp, after it made the file and before it returned its name (what
+    test_interrupted_robot_while_writing once hit in CI), in the folder's trial write or the file's own: the
+    interrupt still comes, once the file is named, and the file is removed."""
+    # Python's own handler, as in the command-line process (in CI an earlier test had left another in place)
+    _ctrl_c_inside_mkstemp(signal.default_int_handler, monkeypatch, request)
     with pytest.raises(KeyboardInterrupt):
         io.writable_folder(tmp_path)
     assert files_under(tmp_path) == []
@@ -180,21 +186,7 @@ def test_a_held_ctrl_c_goes_to_whatever_handler_was_in_place(tmp_path, monkeypat
     ignored (the file is written), and under the default action it ends a child process by SIGINT (before, the
     held signal was dropped and the process went on).  The default action runs no cleanup, held or not; the
     command line has Python's handler, which does."""
-    import subprocess
-    import sys
-    import tempfile
-
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
-    request.addfinalizer(lambda: signal.signal(signal.SIGINT, previous))
-    monkeypatch.setattr(io, "_written", [])
-    made = tempfile.mkstemp
-
-    def make_then_ctrl_c(*args, **kwargs):
-        made_file = made(*args, **kwargs)
-        os.kill(os.getpid(), signal.SIGINT)
-        return made_file
-
-    monkeypatch.setattr(tempfile, "mkstemp", make_then_ctrl_c)
+    _ctrl_c_inside_mkstemp(signal.SIG_IGN, monkeypatch, request)
     monkeypatch.setattr(io, "output_path", lambda path, what="output file": Path(path))
     io.atomic_write_text(tmp_path / "a.txt", "a")
     assert (tmp_path / "a.txt").read_text() == "a" and files_under(tmp_path) == [tmp_path / "a.txt"]
