@@ -529,7 +529,8 @@ def solve_flexible_swing(
     piecewise-linear control on the refined mesh.  The driver's optimum pumps the shaft with short -T pulses
     between +T arcs, arcs too short for a structure read off the first mesh: fixed as arcs, they shrank to nothing
     and the structured problem stopped solving.  Raises :class:`MeshNotSettled` (with the last mesh's solve) when
-    the objective has not settled after ``max_refinements`` refinements.
+    the objective has not settled after ``max_refinements`` refinements, and :class:`RestsOnModalBound` when two
+    meshes in a row, or the last one, rest on the same mode's bound (:func:`bound_reached`).
     """
     reporter = op._Reporter(progress)
     arc_ends = falling_arc_ends if problem.falling_first else None
