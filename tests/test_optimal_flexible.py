@@ -26,11 +26,11 @@ from golfswing.errors import ParameterError
 T15 = 15.0
 
 
-def _problem(preset: str, criterion: str = "maximum") -> FlexibleSwingProblem:
+def _problem(preset: str, criterion: str = "maximum", modes: int = 1) -> FlexibleSwingProblem:
     from golfswing.actuation.profiles import parse_torque_spec
     from golfswing.models.flexible import FlexibleSwingModel
 
-    params = with_modes(resolve_params(None, preset), 1)
+    params = with_modes(resolve_params(None, preset), modes)
     return FlexibleSwingProblem(
         params=params,
         model=FlexibleSwingModel(params),
@@ -89,20 +89,9 @@ def test_the_modal_bounds_keep_a_tenth_of_the_weakest_inertia_where_the_truncate
     about 0.073 m); the bounds shrink so that every corner of their box keeps the mass matrix's smallest
     eigenvalue at a tenth of the straight club's or more, the next 0.5 % step does not, and where the whole
     box keeps it (robot-club, 1 and 2 modes) the bounds are as they were."""
-    from golfswing.actuation.profiles import parse_torque_spec
     from golfswing.analysis.optimal_flexible import INERTIA_SHARE_MIN, MODAL_BOUND_SHARE
-    from golfswing.models.flexible import FlexibleSwingModel
 
-    def problem(preset: str, modes: int) -> FlexibleSwingProblem:
-        params = with_modes(resolve_params(None, preset), modes)
-        return FlexibleSwingProblem(
-            params=params,
-            model=FlexibleSwingModel(params),
-            shoulder=parse_torque_spec(params.setup.shoulder_torque),
-            wrist_torque_max_Nm=T15,
-        )
-
-    driver = problem("driver", 2)
+    driver = _problem("driver", modes=2)
     model = driver.model
     straight = np.array([0.3, -1.2, 0.0, 0.0])
     assert model.inertia_share(straight) == pytest.approx(1.0, rel=1e-12)
@@ -124,7 +113,7 @@ def test_the_modal_bounds_keep_a_tenth_of_the_weakest_inertia_where_the_truncate
     assert weakest(bounds) >= INERTIA_SHARE_MIN
     assert weakest(bounds * (scale + 0.005) / scale) < INERTIA_SHARE_MIN
     for modes in (1, 2):
-        club = problem("robot-club", modes)
+        club = _problem("robot-club", modes=modes)
         assert club.validity_scale == 1.0
         assert club.modal_bounds[0] == pytest.approx(MODAL_BOUND_SHARE * club.params.shaft.length_m)
 
