@@ -208,6 +208,43 @@ def test_a_held_ctrl_c_goes_to_whatever_handler_was_in_place(tmp_path, monkeypat
     assert run.returncode == -signal.SIGINT and "not reached" not in run.stdout
 
 
+@pytest.mark.parametrize("moved", [True, False])
+def test_ctrl_c_while_the_cleanup_sets_up_its_hold_still_counts_or_removes_the_file(tmp_path, monkeypatch, moved):
+    """A Ctrl-C that lands as the cleanup starts holding SIGINT, before its work (what
+    test_interrupted_reproduce_keeps_whole_files_only once hit in CI: a file moved into place, not counted):
+    the moved file is counted once, the unmoved temporary removed, and the interrupt still comes."""
+    from contextlib import contextmanager
+
+    monkeypatch.setattr(io, "_written", [])
+    monkeypatch.setattr(io, "output_path", lambda path, what="output file": Path(path))
+    held = io._interrupt_deferred
+    entries = []
+
+    @contextmanager
+    def interrupted_on_the_cleanups_first_entry():
+        entries.append(1)
+        if len(entries) == 2:  # the first is mkstemp's, the second the cleanup's
+            raise KeyboardInterrupt
+        with held():
+            yield
+
+    monkeypatch.setattr(io, "_interrupt_deferred", interrupted_on_the_cleanups_first_entry)
+    target = tmp_path / "a.txt"
+
+    def write(tmp: Path) -> None:
+        tmp.write_text("a")
+        if not moved:
+            raise RuntimeError("the writer failed")
+
+    with pytest.raises(KeyboardInterrupt):
+        io.atomic_write(target, write)
+    assert len(entries) == 3  # the cleanup ran again
+    if moved:
+        assert files_under(tmp_path) == [target] and io.written_files() == [target]
+    else:
+        assert files_under(tmp_path) == [] and io.written_files() == []
+
+
 def test_ctrl_c_inside_an_extension_import_is_an_interrupt(monkeypatch, capsys):
     # what the run above once hit: matplotlib's Agg backend failing to initialise under Ctrl-C
     from golfswing.cli import main as cli_main

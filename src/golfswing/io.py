@@ -96,12 +96,32 @@ def atomic_write(path: str | Path, write: Callable[[Path], None]) -> Path:
         raise OutputError(f"{path}: cannot write ({exc.strerror or exc})") from None
     finally:
         if tmp_path is not None:
-            with _interrupt_deferred():  # nor one in the middle of the cleanup
-                if tmp_path.exists():
-                    tmp_path.unlink()  # never moved onto path: nothing of it is kept
-                elif moving:  # moved: path is whole, and counted even when Ctrl-C arrived just after the move
-                    _written.append(path)
+            _settle(tmp_path, path, moving)
     return path
+
+
+def _settle(tmp_path: Path, path: Path, moving: bool) -> None:
+    """Remove the temporary file never moved onto ``path``, or count ``path`` once it was (whole, even when
+    Ctrl-C arrived just after the move), with SIGINT held meanwhile.
+
+    A Ctrl-C can still land while the hold is being set up, before the work: then the work is done again and
+    the interrupt raised after it.  Seen in CI (one run of many): a file moved into place but not counted.
+    """
+    interrupted: KeyboardInterrupt | None = None
+    counted = False
+    while True:
+        try:
+            with _interrupt_deferred():
+                if tmp_path.exists():
+                    tmp_path.unlink()
+                elif moving and not counted:
+                    _written.append(path)
+                    counted = True
+            break
+        except KeyboardInterrupt as exc:
+            interrupted = exc
+    if interrupted is not None:
+        raise interrupted
 
 
 @contextmanager
