@@ -284,3 +284,25 @@ def test_head_kinematics_are_eqs_3_33_to_3_36(driver):
         assert model.head_velocity(q, qd)[0] == pytest.approx(vh, rel=1e-12, abs=1e-12)
         assert model.head_acceleration(q, qd, qdd)[0] == pytest.approx(dvh, rel=1e-10, abs=1e-9)
         assert model.head_position(q)[0] == pytest.approx(ph, rel=1e-12, abs=1e-12)
+
+
+def test_a_swing_that_bends_the_shaft_past_the_models_validity_says_so(driver):
+    """A shaft soft enough (EI = 10 N m^2 on the driver) bends the NW swing to |q_1| of about 0.12 m, where the
+    second-order mass matrix is no longer positive definite: the swing still runs, and its notes (summary and
+    JSON) say where and how far; the preset's own shaft stays inside (its weakest inertia keeps 73 %)."""
+    import dataclasses
+
+    from golfswing.models.flexible import VALID_INERTIA_SHARE
+
+    inside = simulate(driver)
+    assert not any("validity" in note for note in inside.notes)
+    soft = dataclasses.replace(driver, shaft=dataclasses.replace(driver.shaft, flexural_rigidity_N_m2=10.0))
+    swing = simulate(soft)
+    notes = [note for note in swing.notes if note.startswith("outside the flexible model's validity")]
+    assert len(notes) == 1 and "no longer positive definite" in notes[0]
+    t = float(notes[0].split("at t = ")[1].split(" s")[0])
+    model = FlexibleSwingModel(soft)
+    state = swing.state_at(t)[: model.n_dof]
+    assert model.inertia_share(state) < 0.0 < VALID_INERTIA_SHARE
+    assert abs(state[2]) > 0.1 and f"q_1 = {state[2]:.4f} m" in notes[0]
+    assert notes[0] in swing.to_dict()["notes"] and notes[0] in swing.summary()

@@ -69,6 +69,7 @@ from golfswing.analysis import optimal as op
 from golfswing.analysis.optimal_result import GridBaseline, OptimalSwingResult
 from golfswing.errors import OptimizationError, ParameterError, SwingError
 from golfswing.models.base import WRIST
+from golfswing.models.flexible import VALID_INERTIA_SHARE
 from golfswing.simulation import collocation as co
 
 if TYPE_CHECKING:
@@ -79,11 +80,11 @@ if TYPE_CHECKING:
 
 #: The default bound on each modal amplitude, as a share of the shaft's length.
 MODAL_BOUND_SHARE = 0.15
-#: The modal bounds keep the mass matrix's weakest inertia at this share of the straight club's or more
-#: (:attr:`FlexibleSwingProblem.validity_scale`): a tenth lets the free wrist's fastest mode run at most about
-#: sqrt(10) = 3.2 times its frequency.  It leaves robot-club's bounds as they were (1 and 2 modes) and the driver's
-#: 1-mode optimum inside (|q_1| = 0.080 m, where the share is 0.47; its bound 0.105 m instead of 0.1275 m).
-INERTIA_SHARE_MIN = 0.1
+#: The modal bounds keep the mass matrix's weakest inertia at the model's valid share of the straight club's or
+#: more (:attr:`FlexibleSwingProblem.validity_scale`).  It leaves robot-club's bounds as they were (1 and 2 modes)
+#: and the driver's 1-mode optimum inside (|q_1| = 0.080 m, where the share is 0.47; its bound 0.105 m instead of
+#: 0.1275 m).
+INERTIA_SHARE_MIN = VALID_INERTIA_SHARE
 #: An optimum within this share of the modal bound rests on it: refused.
 MODAL_BOUND_ACTIVE = 1e-3
 #: First-solve mesh of the free phase (intervals), at least.  Coarse on purpose: the refinement adds intervals where

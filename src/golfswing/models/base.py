@@ -278,6 +278,11 @@ class SwingModel:
         return float(self.equations.dissipation_power(np.asarray(q, float), np.asarray(qd, float), self.p))
 
     # -- reporting ------------------------------------------------------------------------
+    def validity_notes(self, state_at: Callable[[float], Vector], end_s: float) -> list[str]:
+        """Where a swing (its full state at a time in s, from 0 to ``end_s``) leaves what these equations
+        describe, in words; none for a model without such a limit."""
+        return []
+
     def history_extras(self, q: Vector, qd: Vector) -> dict[str, float]:
         """Model-specific history columns at one state, units in the names (for example ``tip_deflection_m``)."""
         return {}

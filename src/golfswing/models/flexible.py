@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 import types
+from collections.abc import Callable
 from functools import cached_property
 
 import numpy as np
@@ -29,6 +30,13 @@ from golfswing.models.generated import load_flexible
 from golfswing.models.shaft_modes import MAX_MODES, ModalIntegrals, ShaftModes, compute_modes, modal_integrals
 from golfswing.params.flexible import FlexibleParams
 from golfswing.validation import is_whole, strict_init
+
+#: The mass matrix keeps at least this share of the straight club's weakest inertia inside the model's validity
+#: (:meth:`FlexibleSwingModel.inertia_share`): a tenth lets the free wrist's fastest mode run at most about
+#: sqrt(10) = 3.2 times its frequency.  The optimizer bounds the bending there; a swing past it is told so.
+VALID_INERTIA_SHARE = 0.1
+#: :meth:`FlexibleSwingModel.validity_notes` looks at the swing this often (s).
+VALIDITY_SAMPLE_S = 1e-3
 
 
 @strict_init
@@ -191,6 +199,30 @@ class FlexibleSwingModel(SwingModel):
                     if self.inertia_share(np.array([0.0, beta, *(s * corner * amplitudes)])) < share:
                         return (k - 1) / steps
         return 1.0
+
+    def validity_notes(self, state_at: Callable[[float], Vector], end_s: float) -> list[str]:
+        """A note when the swing bends the shaft past :data:`VALID_INERTIA_SHARE` (looked at every
+        ``VALIDITY_SAMPLE_S`` and at ``end_s``): its numbers there come from the truncation, not the shaft.
+        Measured: the driver's NW swing with EI = 10 N m^2 bends to |q_1| = 0.116 m, where the mass matrix is
+        indefinite, and reports 38.57 m/s."""
+        n = self.n_dof
+        times = np.append(np.arange(0.0, end_s, VALIDITY_SAMPLE_S), end_s)
+        shares = [self.inertia_share(np.asarray(state_at(float(t)))[:n]) for t in times]
+        worst = int(np.argmin(shares))
+        share = shares[worst]
+        if share >= VALID_INERTIA_SHARE:
+            return []
+        q = np.asarray(state_at(float(times[worst])))[:n]
+        kept = (
+            "is no longer positive definite"
+            if share <= 0.0
+            else f"keeps {share:.0%} of the straight club's weakest inertia"
+        )
+        return [
+            f"outside the flexible model's validity: at t = {times[worst]:.4f} s the shaft is bent to "
+            f"q_1 = {q[2]:.4f} m (tip {self.tip_deflection(q):.3f} m), where its second-order mass matrix {kept} "
+            f"(the model asks {VALID_INERTIA_SHARE:.0%}; docs/flexible-model.md)"
+        ]
 
     @cached_property
     def frequencies_hz(self) -> tuple[float, ...]:

@@ -263,11 +263,16 @@ class SwingResult:
             return None
         return self.event("wrist_torque_on") is not None
 
+    @cached_property
+    def _validity_notes(self) -> tuple[str, ...]:
+        return tuple(self.model.validity_notes(self.state_at, self.impact.time_s))
+
     @property
     def notes(self) -> tuple[str, ...]:
         """Things the numbers alone do not say: a requested torque that never acted, a torque table held
-        past its end.  Printed by :meth:`summary` and in ``to_dict()["notes"]``."""
-        out = []
+        past its end, a swing that leaves the model's validity.  Printed by :meth:`summary` and in
+        ``to_dict()["notes"]``."""
+        out = list(self._validity_notes)
         if self.wrist_torque_acted is False:
             onset = self.wrist.describe().get("onset_deg")
             out.append(
