@@ -306,3 +306,5 @@ def test_a_swing_that_bends_the_shaft_past_the_models_validity_says_so(driver):
     assert model.inertia_share(state) < 0.0 < VALID_INERTIA_SHARE
     assert abs(state[2]) > 0.1 and f"q_1 = {state[2]:.4f} m" in notes[0]
     assert notes[0] in swing.to_dict()["notes"] and notes[0] in swing.summary()
+    # what tables of many swings read instead of the whole dict (and its notes): the same shaft block
+    assert swing.extras["shaft"] == swing.to_dict()["shaft"] and "notes" not in swing.extras

@@ -59,7 +59,7 @@ class Case:
     golfer: str = "driver"  # "driver", "subject A" or "subject B"
 
     def row(self) -> dict[str, object]:
-        e, shaft = self.result.energy, self.result.to_dict()["shaft"]
+        e, shaft = self.result.energy, self.result.extras["shaft"]
         return {
             "golfer": self.golfer,
             "action": self.action,
@@ -114,7 +114,7 @@ def mode_convergence(params: FlexibleParams) -> pd.DataFrame:
         p = params.with_changes(shaft={"n_modes": m, "modal_damping_N_s_m": damping[:m]})
         for action in ("neutral", "positive"):
             swing = simulate(p, wrist=wrist_action(action))
-            shaft = swing.to_dict()["shaft"]
+            shaft = swing.extras["shaft"]
             rows.append(
                 {
                     "n_modes": m,

@@ -225,7 +225,7 @@ def fitted_numbers(swings: Mapping[str, SwingResult], prefix: str) -> dict[str, 
     return {
         f"{prefix}downswing_ms": 1000 * negative.impact.time_s,
         f"{prefix}head_speed_negative_m_s": negative.head_speed,
-        f"{prefix}strain_energy_change_negative_J": negative.to_dict()["shaft"]["strain_energy_change_J"],
+        f"{prefix}strain_energy_change_negative_J": negative.extras["shaft"]["strain_energy_change_J"],
     }
 
 

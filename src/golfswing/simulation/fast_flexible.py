@@ -206,11 +206,12 @@ class KernelSwing:
 
     def to_dict(self) -> dict[str, object]:
         """The ``impact``, ``energy`` and model blocks (``shaft``, ``bodies``) of ``golfswing simulate --json``."""
-        return {
-            "impact": self.impact.to_dict(),
-            "energy": self.energy.to_dict(),
-            **self.model.impact_extras(self.impact_state, self.initial_state),
-        }
+        return {"impact": self.impact.to_dict(), "energy": self.energy.to_dict(), **self.extras}
+
+    @property
+    def extras(self) -> dict[str, dict[str, object]]:
+        """The model's blocks (``shaft``, ``bodies``), as :attr:`SwingResult.extras`."""
+        return self.model.impact_extras(self.impact_state, self.initial_state)
 
 
 @dataclass(eq=False)

@@ -400,8 +400,14 @@ class SwingResult:
         }
         if self.wrist_torque_acted is not None:
             out["wrist_torque_acted"] = self.wrist_torque_acted
-        out.update(self.model.impact_extras(self.impact_state, self.initial_state))
+        out.update(self.extras)
         return out
+
+    @property
+    def extras(self) -> dict[str, dict[str, object]]:
+        """The model's own blocks of :meth:`to_dict` (the flexible ``shaft``, each body's energy), without the
+        rest: what a table of many swings reads (:meth:`~golfswing.models.base.SwingModel.impact_extras`)."""
+        return self.model.impact_extras(self.impact_state, self.initial_state)
 
     def summary_rows(self) -> list[tuple[str, str, str]]:
         """The (label, value, unit) rows of :meth:`summary`; subclasses append their own."""

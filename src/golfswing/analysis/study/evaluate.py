@@ -189,7 +189,7 @@ def outputs_of_result(result: SwingResult, outputs: tuple[str, ...]) -> dict[str
         "balance_residual_J": e.balance_residual_J,
     }
     if "shaft" in outputs:
-        shaft = result.to_dict()["shaft"]
+        shaft = result.extras["shaft"]
         out |= {k: float(shaft[k]) for k in OUTPUT_COLUMNS["shaft"]}
     if "carry" in outputs:
         out["carry_m"] = carry_of(result)
