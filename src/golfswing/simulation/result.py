@@ -444,7 +444,7 @@ class SwingResult:
             ("efficiency eta = K4/E", f"{e.efficiency:.4f}", ""),
             ("energy balance residual", f"{e.balance_residual_J:.2e}", "J"),
         ]
-        for block, values in self.model.impact_extras(self.impact_state, self.initial_state).items():
+        for block, values in self.extras.items():
             for key, value in values.items():
                 rows.append((f"{block}: {key}", f"{value:.6g}" if isinstance(value, float) else str(value), ""))
         rows += [("note", note, "") for note in self.notes]
