@@ -9,6 +9,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -24,16 +25,26 @@ from golfswing.params import load_preset
 from golfswing.simulation.swing import simulate_swing
 
 FAMILIES = sorted(model_types())
+#: the families and the flexible model's variant that keeps every order of its kinetic energy
+VARIANTS = [*FAMILIES, "flexible-full"]
+
+
+def variant_params(variant: str):
+    params = load_preset(default_preset(variant.removesuffix("-full")))
+    if variant.endswith("-full"):
+        shaft = dataclasses.replace(params.shaft, full_kinetic_energy=True)
+        params = dataclasses.replace(params, shaft=shaft)
+    return params
 
 
 def family_model(family: str) -> SwingModel:
-    params = load_preset(default_preset(family))
-    if family == "flexible":  # one mode: the cheapest symbolic derivation of the family
+    params = variant_params(family)
+    if family.startswith("flexible"):  # one mode: the cheapest symbolic derivation of the family
         return FlexibleSwingModel(params, n_modes=1)  # type: ignore[arg-type]
     return build_model(params)
 
 
-@pytest.fixture(scope="module", params=FAMILIES)
+@pytest.fixture(scope="module", params=VARIANTS)
 def model(request) -> SwingModel:
     return family_model(request.param)
 
@@ -180,9 +191,9 @@ def test_stopper_impulse_conserves_momentum_and_dissipates(model):
         assert lost == pytest.approx(0.5 * impulse**2 * flexibility, rel=1e-8, abs=1e-12)
 
 
-@pytest.mark.parametrize("family", FAMILIES)
+@pytest.mark.parametrize("family", VARIANTS)
 def test_energy_balances_over_a_simulated_swing(family):
-    model = build_model(load_preset(default_preset(family)))
+    model = build_model(variant_params(family))
     swing = simulate_swing(model)
     energy = swing.energy
     assert energy.total_work_J > 0.0 and energy.kinetic_J > 0.0

@@ -27,7 +27,14 @@ from golfswing.actuation.profiles import parse_torque_spec
 from golfswing.errors import ParameterError
 from golfswing.models.base import SwingModel, Vector
 from golfswing.models.generated import load_flexible
-from golfswing.models.shaft_modes import MAX_MODES, ModalIntegrals, ShaftModes, compute_modes, modal_integrals
+from golfswing.models.shaft_modes import (
+    MAX_MODES,
+    ModalIntegrals,
+    ShaftModes,
+    compute_modes,
+    foreshortening_integrals,
+    modal_integrals,
+)
 from golfswing.params.flexible import FlexibleParams
 from golfswing.validation import is_whole, strict_init
 
@@ -74,14 +81,15 @@ class FlexibleSwingModel(SwingModel):
         self.integrals: ModalIntegrals = modal_integrals(
             self.modes, shaft.mass_per_length_kg_m, shaft.flexural_rigidity_N_m2, grip.length_m
         )
-        self.bind(load_flexible(self.n_modes), self._parameter_values())
+        equations = load_flexible(self.n_modes, shaft.full_kinetic_energy)
+        self.bind(equations, self._parameter_values(equations.PARAMETER_NAMES))
 
     @property
     def kernel(self) -> types.ModuleType:
         """The generated numba module (the same as ``equations``)."""
         return self.equations
 
-    def _parameter_values(self) -> dict[str, float]:
+    def _parameter_values(self, names: tuple[str, ...]) -> dict[str, float]:
         prm, mi = self.params, self.integrals
         arm, grip, shaft, head = prm.arm, prm.grip, prm.shaft, prm.head
         damping = shaft.damping(self.n_modes)
@@ -108,6 +116,11 @@ class FlexibleSwingModel(SwingModel):
             for j in range(i, self.n_modes):
                 for key in ("M", "K", "A", "B", "C"):
                     values[f"{key}{i}{j}"] = getattr(mi, key)[i, j]
+        if shaft.full_kinetic_energy:  # D<ijkl> and E<ijk> name their indices (at most 6 modes: one digit each)
+            integrals = dict(zip("DE", foreshortening_integrals(self.modes, shaft.mass_per_length_kg_m)))
+            for name in names:
+                if name[0] in integrals:
+                    values[name] = float(integrals[name[0]][tuple(int(c) for c in name[1:])])
         return values
 
     # -- interface ---------------------------------------------------------

@@ -240,3 +240,20 @@ def modal_integrals(
         B=(dphi * (w * tail)) @ dphi.T,
         C=(dphi * w) @ dphi.T,
     )
+
+
+def foreshortening_integrals(modes: ShaftModes, mass_per_length: float) -> tuple[Array, Array]:
+    """The full kinetic energy's integrals of G_ij(x) = int_0^x phi_i' phi_j' (the foreshortening's weights).
+
+    Returns ``D[i, j, k, l]`` = rho int G_ij G_kl and ``E[i, j, k]`` = rho int phi_i G_jk over the shaft.
+    G at each Gauss node comes from a Gauss rule of its own on [0, x].
+    """
+    x, w = gauss_nodes(modes.length_m)
+    t, v = _legendre(_QUADRATURE_NODES)
+    inner = np.outer(x, 0.5 * (t + 1.0))  # the nodes of [0, x_k], one row per node
+    slopes = modes.shapes(inner.ravel(), 1).reshape(modes.n_modes, *inner.shape)
+    G = np.einsum("ikm,jkm,km->kij", slopes, slopes, np.outer(0.5 * x, v))  # G_ij(x_k)
+    phi = modes.shapes(x)
+    D = mass_per_length * np.einsum("kij,klm,k->ijlm", G, G, w)
+    E = mass_per_length * np.einsum("ik,kjl,k->ijl", phi, G, w)
+    return D, E

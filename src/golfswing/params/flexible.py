@@ -103,6 +103,11 @@ class Shaft:
         plausible=(0.0, 1e3),
     )
     centrifugal_stiffening: bool = flag("axial-force stiffening U33 (eqs 3-11..3-15) on/off", default=True)
+    full_kinetic_energy: bool = flag(
+        "keep every order of the modal amplitudes in the kinetic energy, not the dissertation's second "
+        "(its mass matrix stays positive definite at large deflections; docs/flexible-model.md)",
+        default=False,
+    )
 
     def __post_init__(self) -> None:
         validate_section(self, "shaft")

@@ -31,7 +31,13 @@ is kept as Lagrange's method gives it.
 
 Everything is truncated consistently at second order in (q, q'), the order
 of the assumed-modes model: the kinetic energy keeps terms of total degree
-<= 2 in the modal amplitudes and their rates.
+<= 2 in the modal amplitudes and their rates.  The truncated mass matrix is
+not a sum of squares: at large deflections it loses its weakest inertia and
+then its definiteness (driver, 2 modes: from |q_1| = 0.073 m).  The *full*
+variant (``full=True``, modules ``flexible_full_m<m>``) keeps every order of
+the same kinematics instead, terms up to degree 4, so its mass matrix is
+J^T J of the bodies' velocities and stays positive definite; the potentials
+and the momentum are of degree <= 2 in either variant.
 
 Shaft integrals are taken by mapping each monomial of the integrand in the
 placeholders s = a2 + x, phi_i(x) and G_ij(x) = int_0^x phi_i' phi_j' onto the
@@ -66,20 +72,30 @@ SCALARS = (
 )
 VECTORS = ("S", "P", "t", "r", "d")  # per mode: rho int phi, rho int s phi, phi(a3), phi'(a3), damping
 MATRICES = ("M", "K", "A", "B", "C")  # symmetric: stored upper triangle, row by row
+# the full variant's shaft integrals of the foreshortening: D = rho int G_ij G_kl, E = rho int phi_i G_jk
 
 
-def parameter_names(n_modes: int) -> tuple[str, ...]:
+def mode_pairs(n_modes: int) -> list[tuple[int, int]]:
+    """The index pairs (i <= j) of a symmetric modal matrix, row by row."""
+    return [(i, j) for i in range(n_modes) for j in range(i, n_modes)]
+
+
+def parameter_names(n_modes: int, full: bool = False) -> tuple[str, ...]:
     """Order of the numeric parameter vector ``p`` the generated functions take."""
     names = list(SCALARS)
     for v in VECTORS:
         names += [f"{v}{i}" for i in range(n_modes)]
     for m in MATRICES:
-        names += [f"{m}{i}{j}" for i in range(n_modes) for j in range(i, n_modes)]
+        names += [f"{m}{i}{j}" for i, j in mode_pairs(n_modes)]
+    if full:
+        pairs = mode_pairs(n_modes)
+        names += [f"D{i}{j}{k}{m}" for a, (i, j) in enumerate(pairs) for (k, m) in pairs[a:]]
+        names += [f"E{i}{j}{k}" for i in range(n_modes) for j, k in pairs]
     return tuple(names)
 
 
 class _Symbols:
-    def __init__(self, n: int) -> None:
+    def __init__(self, n: int, full: bool = False) -> None:
         self.n = n
         self.alpha, self.beta = sp.symbols("alpha beta")
         self.q = sp.symbols(f"q0:{n}")
@@ -87,7 +103,7 @@ class _Symbols:
         self.dq = sp.symbols(f"dq0:{n}")
         self.ddalpha, self.ddbeta = sp.symbols("ddalpha ddbeta")
         self.ddq = sp.symbols(f"ddq0:{n}")
-        self.p = {name: sp.Symbol(name) for name in parameter_names(n)}
+        self.p = {name: sp.Symbol(name) for name in parameter_names(n, full)}
         # placeholders for functions of x along the shaft
         self.sx = sp.Symbol("s_x")
         self.phi = sp.symbols(f"phi0:{n}")
@@ -98,6 +114,11 @@ class _Symbols:
             return self.p[f"{kind}{i}"]
         i, j = min(i, j), max(i, j)
         return self.p[f"{kind}{i}{j}"]
+
+    def foreshortening_product(self, first: tuple[int, int], second: tuple[int, int]) -> sp.Symbol:
+        """D for rho int G_first G_second (pairs in either order)."""
+        a, b = sorted((tuple(sorted(first)), tuple(sorted(second))))
+        return self.p[f"D{a[0]}{a[1]}{b[0]}{b[1]}"]
 
     def quadratic(self, kind: str) -> sp.Expr:
         """1/2 q^T X q for a symmetric matrix of parameters X."""
@@ -150,6 +171,10 @@ def _integrate_shaft(expr: sp.Expr, s: _Symbols) -> sp.Expr:
             value = s.sym("M", *phis)
         elif len(gs) == 1 and not phis and p_sx <= 1:
             value = s.sym("A" if p_sx == 0 else "B", *gs[0])
+        elif len(gs) == 2 and not phis and p_sx == 0 and "D0000" in s.p:
+            value = s.foreshortening_product(*gs)
+        elif len(gs) == 1 and len(phis) == 1 and p_sx == 0 and "E000" in s.p:
+            value = s.p[f"E{phis[0]}{gs[0][0]}{gs[0][1]}"]
         else:
             raise ValueError(f"no modal integral for the monomial s^{p_sx} phi{phis} G{gs}")
         total += coeff * value
@@ -177,9 +202,11 @@ def _tidy_for(beta: sp.Symbol):
 
 
 @cache
-def model(n_modes: int) -> PlanarModel:
-    """The description with ``n_modes`` shaft modes (cached per process)."""
-    s = _Symbols(n_modes)
+def model(n_modes: int, full: bool = False) -> PlanarModel:
+    """The description with ``n_modes`` shaft modes (cached per process); ``full`` keeps every order of the
+    kinetic energy instead of the second."""
+    s = _Symbols(n_modes, full)
+    order = 4 if full else 2  # the kinematics are of degree <= 2 in the amplitudes, so 4 keeps everything
     p, n, q = s.p, n_modes, s.q
     half = sp.Rational(1, 2)
     theta = s.alpha + s.beta
@@ -198,8 +225,10 @@ def model(n_modes: int) -> PlanarModel:
     kinetic = {
         "arm": half * p["J1"] * s.dalpha**2,
         "grip": half * p["J2"] * omega**2 + half * p["m2"] * sp.expand(_speed_squared(*grip, s)),
-        "shaft": half * _integrate_shaft(_truncate(_speed_squared(*shaft_point, s), s), s),
-        "head": _truncate(half * p["mR"] * _speed_squared(*head, s) + half * p["JR"] * (omega + slope_rate) ** 2, s),
+        "shaft": half * _integrate_shaft(_truncate(_speed_squared(*shaft_point, s), s, order), s),
+        "head": _truncate(
+            half * p["mR"] * _speed_squared(*head, s) + half * p["JR"] * (omega + slope_rate) ** 2, s, order
+        ),
     }
     height = {
         "grip": _fixed_frame(*grip, theta)[1],
@@ -227,13 +256,14 @@ def model(n_modes: int) -> PlanarModel:
     wrist_point = (p["a1"] * sp.cos(s.alpha), p["a1"] * sp.sin(s.alpha))
     clamp = (wrist_point[0] + p["a2"] * sp.cos(theta), wrist_point[1] + p["a2"] * sp.sin(theta))
     return PlanarModel(
-        name=module_stem(n_modes),
-        title=f"Flexible-shaft swing, {n_modes} mode{'s' if n_modes > 1 else ''}",
+        name=module_stem(n_modes, full),
+        title=f"Flexible-shaft swing, {n_modes} mode{'s' if n_modes > 1 else ''}"
+        + (", full kinetic energy" if full else ""),
         source=__name__,
         coordinates=s.Q,
         coordinate_units=("rad", "rad", *("m",) * n),
         labels=("arm", "wrist", *(f"q{i + 1}" for i in range(n))),
-        parameters=tuple(p[name] for name in parameter_names(n)),
+        parameters=tuple(p[name] for name in parameter_names(n, full)),
         kinetic=kinetic,
         gravity=sp.expand(gravity),
         strain=sp.expand(strain),
@@ -258,20 +288,21 @@ def model(n_modes: int) -> PlanarModel:
     )
 
 
-def module_stem(n_modes: int) -> str:
-    """Name of the generated modules for ``n_modes`` modes (``flexible_m2`` -> ``flexible_m2_eom``)."""
-    return f"flexible_m{n_modes}"
+def module_stem(n_modes: int, full: bool = False) -> str:
+    """Name of the generated modules for ``n_modes`` modes (``flexible_m2`` -> ``flexible_m2_eom``;
+    the full kinetic energy's ``flexible_full_m2``)."""
+    return f"flexible_{'full_' if full else ''}m{n_modes}"
 
 
 @cache
-def derive_modes(n_modes: int) -> Derivation:
+def derive_modes(n_modes: int, full: bool = False) -> Derivation:
     """The derived equations for ``n_modes`` modes (cached per process, shared with the registry's cache)."""
     if n_modes in COMMITTED_MODES:
         from golfswing.models.derivation import derivation
 
-        return derivation(module_stem(n_modes))
-    return derive(model(n_modes))
+        return derivation(module_stem(n_modes, full))
+    return derive(model(n_modes, full))
 
 
 COMMITTED_MODES = (1, 2, 3)
-MODELS = {module_stem(n): partial(model, n) for n in COMMITTED_MODES}
+MODELS = {module_stem(n, full): partial(model, n, full) for n in COMMITTED_MODES for full in (False, True)}

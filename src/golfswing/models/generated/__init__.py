@@ -141,23 +141,26 @@ def refresh_kernel_caches(sources: list[Path], cache_dir: Path) -> list[Path]:
 
 
 @cache
-def load_flexible(n_modes: int) -> types.ModuleType:
-    """The numba module of the flexible-shaft model with ``n_modes`` modes."""
+def load_flexible(n_modes: int, full: bool = False) -> types.ModuleType:
+    """The numba module of the flexible-shaft model with ``n_modes`` modes (``full``: every order of the
+    kinetic energy)."""
+    from golfswing.models.derivation.flexible import module_stem
+
     try:
-        return _load_numba(f"flexible_m{n_modes}")
+        return _load_numba(module_stem(n_modes, full))
     except ModuleNotFoundError:
-        return generate_in_memory(n_modes)
+        return generate_in_memory(n_modes, full)
 
 
-def generate_in_memory(n_modes: int) -> types.ModuleType:
+def generate_in_memory(n_modes: int, full: bool = False) -> types.ModuleType:
     """Derive, print and compile the flexible-shaft module for ``n_modes`` now, without writing a file."""
     from golfswing.models.derivation.codegen import numba_module, numba_module_name
     from golfswing.models.derivation.flexible import derive_modes, module_stem
 
-    name = numba_module_name(module_stem(n_modes))
+    name = numba_module_name(module_stem(n_modes, full))
     module = types.ModuleType(name)
     module.__file__ = f"<generated {name}>"
-    text = numba_module(derive_modes(n_modes))
+    text = numba_module(derive_modes(n_modes, full))
     text = text.replace("numba.njit(cache=True, ", "numba.njit(").replace(
         "numba.njit(cache=True)", "numba.njit"
     )  # no file
