@@ -118,6 +118,32 @@ def test_the_modal_bounds_keep_a_tenth_of_the_weakest_inertia_where_the_truncate
         assert club.modal_bounds[0] == pytest.approx(MODAL_BOUND_SHARE * club.params.shaft.length_m)
 
 
+def test_with_the_full_kinetic_energy_the_driver_keeps_its_equal_energy_bounds_and_a_refusal_points_there():
+    """The second-order driver (2 modes) may use 0.2..0.6 of its equal-energy bounds; the full kinetic energy's
+    mass matrix keeps its inertia over the whole box, so its bounds are the equal-energy ones.  The refusal on
+    the second-order model's validity bound names the option that lifts it; on the full model it does not."""
+    import dataclasses
+    import types
+
+    from golfswing.analysis.optimal_flexible import MODAL_BOUND_SHARE, RestsOnModalBound
+
+    second = _problem("driver", modes=2)
+    params = dataclasses.replace(
+        second.params, shaft=dataclasses.replace(second.params.shaft, full_kinetic_energy=True)
+    )
+    full = dataclasses.replace(second, params=params, model=type(second.model)(params))
+    assert full.model.equations.NAME == "flexible_full_m2"
+    assert full.validity_scale == 1.0
+    assert full.modal_bounds[0] == pytest.approx(MODAL_BOUND_SHARE * params.shaft.length_m)
+    assert full.modal_bounds == pytest.approx(tuple(b / second.validity_scale for b in second.modal_bounds))
+    last_mesh = types.SimpleNamespace(meshes=[types.SimpleNamespace(intervals=161)])
+    hinted = str(RestsOnModalBound(second, (1, second.modal_bounds[0], second.modal_bounds[0]), last_mesh))
+    assert "where the model keeps 10% of its weakest inertia at second order" in hinted
+    assert "[shaft] full_kinetic_energy = true" in hinted
+    plain = str(RestsOnModalBound(full, (1, full.modal_bounds[0], full.modal_bounds[0]), last_mesh))
+    assert "full_kinetic_energy" not in plain and "where the model keeps" not in plain
+
+
 def test_with_v_h_falling_first_or_by_the_vertical_criterion_the_lock_ends_at_or_after_the_natural_release():
     """The ordinary path refuses a release before the natural one, so on the falling-first problem and by the
     vertical criterion the lock's last holding torque is <= 0 (a little less, ``NATURAL_RELEASE_SLACK`` x T), once;

@@ -455,6 +455,8 @@ class RestsOnModalBound(OptimizationError):
             if problem.validity_scale < 1.0
             else ""
         )
+        if where and not problem.model.params.shaft.full_kinetic_energy:
+            where += " at second order ([shaft] full_kinetic_energy = true keeps it whole)"
         super().__init__(
             f"the optimum rests on the modal bound |q_{mode}| <= {bound:g} m{where} (reached {peak:.4g} m on "
             f"{solve.meshes[-1].intervals} intervals), an artefact of the bound"
