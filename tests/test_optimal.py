@@ -74,6 +74,53 @@ def test_radau_collocation_finds_the_bang_bang_minimum_time_of_a_double_integrat
         co.Transcription(problem, co.SolverOptions(on_iteration=stop_at_3)).solve(guess)
 
 
+def test_the_structured_derivatives_are_casadis_own():
+    """The constraint Jacobian and the Lagrangian's Hessian assembled interval by interval equal CasADi's own MX
+    derivatives, on a nonlinear problem with every part: two phases (controls constant, then linear), path
+    constraints with check points, a running cost, a Mayer term and boundary constraints."""
+    import casadi
+
+    def pendulum(x, u, t):
+        return casadi.vertcat(x[1], -9.81 * casadi.sin(x[0]) + u[0] * casadi.cos(x[0]) + 0.1 * t * x[1] ** 2)
+
+    path = [co.PathConstraint("speed", lambda x, u, t: x[1] ** 2 + casadi.sin(x[0]) * u[0], -10.0, 10.0)]
+    common = dict(n_states=2, n_controls=1, dynamics=pendulum, control_lower=[-2.0], control_upper=[2.0])
+    phases = [
+        co.Phase(
+            name="a",
+            duration_bounds=(0.1, 3.0),
+            mesh=[1.0, 2.0, 1.5],
+            path=path,
+            check_points=(0.3, 0.8),
+            running_cost=lambda x, u, t: u[0] ** 2 * casadi.exp(x[0]),
+            **common,
+        ),
+        co.Phase(name="b", duration_bounds=(0.1, 3.0), intervals=4, control_order=1, path=path, **common),
+    ]
+    problem = co.Problem(
+        phases=phases,
+        initial_state=[0.2, 0.0],
+        mayer=lambda e: casadi.sin(e.x_end[1][0]) * e.t_end[1] + e.x_end[0][1] ** 2,
+        boundary=[co.BoundaryConstraint("end", lambda e: e.x_end[1][0] * e.duration[0], 0.5, 0.5)],
+    )
+    ours = co.Transcription(problem, co.SolverOptions(structured_derivatives=True)).solver
+    theirs = co.Transcription(problem, co.SolverOptions(structured_derivatives=False)).solver
+    rng = np.random.default_rng(4)
+    jac, jac_ref = ours.get_function("nlp_jac_g"), theirs.get_function("nlp_jac_g")
+    hess, hess_ref = ours.get_function("nlp_hess_l"), theirs.get_function("nlp_hess_l")
+    n_x, n_g = jac.size1_in(0), jac.size1_out(0)
+    for _ in range(3):
+        x, lam_g, lam_f = rng.uniform(0.2, 1.5, n_x), rng.normal(size=n_g), rng.uniform(0.5, 2.0)
+        g, J = (np.asarray(casadi.densify(v)) for v in jac(x, []))
+        g_ref, J_ref = (np.asarray(casadi.densify(v)) for v in jac_ref(x, []))
+        np.testing.assert_allclose(g, g_ref, rtol=1e-13, atol=1e-13)
+        np.testing.assert_allclose(J, J_ref, rtol=1e-11, atol=1e-11)
+        H = np.asarray(casadi.densify(hess(x, [], lam_f, lam_g)))
+        H_ref = np.asarray(casadi.densify(hess_ref(x, [], lam_f, lam_g)))
+        assert np.abs(H).max() > 1.0 and np.count_nonzero(np.tril(H, -1)) == 0  # the upper triangle, as IPOPT asks
+        np.testing.assert_allclose(H, np.triu(H_ref), rtol=1e-10, atol=1e-10 * np.abs(H_ref).max())
+
+
 # -- the golf problem -------------------------------------------------------------------------------------------
 @pytest.mark.parametrize("which", ["best_max", "best_vertical"])
 def test_the_optimum_is_at_least_every_chapter2_grid_swing_of_the_same_torque_and_criterion(which, request):

@@ -109,7 +109,12 @@ RISING_FADE_SHARE = 1.0 / 12.0
 CHECK_POINTS = (0.0776, 0.4, 0.8225)
 #: Up to this many free intervals the NLP of a refined mesh is expanded to SX (CasADi's ``expand``): measured on
 #: the driver at 32 intervals, the first solve took 1.4 s of CPU instead of 9.2 s; at 128 the expansion itself took
-#: minutes at a load of 11, so large refined problems stay MX.
+#: minutes at a load of 11, so large refined problems stay MX, with each interval's derivatives taken once in SX
+#: (``structured_derivatives``).  Measured on the driver with 2 modes and the full kinetic energy (160 intervals),
+#: an IPOPT iteration then takes 0.29 s instead of 3.2 s with CasADi's own MX derivatives (expanded: 0.44 s, after
+#: about 190 s of expansion).  Expanded and MX problems are the same NLP, but IPOPT's path through it differs in
+#: rounding: on the driver's 1-mode first mesh of 32 intervals it ends at another local optimum, 44.5628 m/s
+#: expanded and 44.5197 in MX (refined once: 44.7857 and 44.7362), so small meshes stay expanded as before.
 EXPAND_UP_TO_INTERVALS = 48
 #: The first mesh is expanded up to this many free intervals: measured on the driver with 2 modes (96 free, 128 in
 #: all, load 2), the expansion took about 30 s and an IPOPT iteration 0.17 s instead of 0.86 s in MX, and the
@@ -228,10 +233,13 @@ class FlexibleSwingProblem(op.OptimalSwingProblem):
         """The rigid problem's settings without IPOPT's early stop at its "acceptable" level.
 
         Measured: the structured driver problem (12 bang arcs) stopped there on its first mesh, which counts as
-        no answer; run on, IPOPT reaches its tolerance.
+        no answer; run on, IPOPT reaches its tolerance.  A mesh that is not expanded gets the interval-by-interval
+        derivatives (:class:`~golfswing.simulation.collocation.SolverOptions`, ``EXPAND_UP_TO_INTERVALS``).
         """
         options = op._ipopt(on_iteration=on_iteration)
-        return dataclasses.replace(options, extra={**options.extra, "acceptable_iter": 0}, expand=self.expand)
+        return dataclasses.replace(
+            options, extra={**options.extra, "acceptable_iter": 0}, expand=self.expand, structured_derivatives=True
+        )
 
     @cached_property
     def symbolic(self) -> op.SymbolicSwing:

@@ -161,6 +161,11 @@ class SolverOptions:
     extra: dict[str, Any] = field(default_factory=dict)
     on_iteration: Callable[[int, float], None] | None = None
     expand: bool = False  # CasADi's expand: the NLP's MX graph turned into SX (faster to evaluate, slower to build)
+    #: Without ``expand``: the constraint Jacobian and the Lagrangian's Hessian assembled from each interval's own,
+    #: differentiated once in SX (:class:`_StructuredDerivatives`); False leaves them to CasADi's MX differentiation.
+    #: The same matrices to rounding, but IPOPT's path may then differ in its last digits, so it is off unless
+    #: asked (the flexible problem asks: its refined meshes are too large to expand).
+    structured_derivatives: bool = False
 
 
 def _iteration_callback(n_variables: int, n_constraints: int, hook: Callable[[int, float], None]) -> Any:
@@ -335,6 +340,7 @@ class _NLP:
         self.lbg: list[float] = []
         self.ubg: list[float] = []
         self.g_names: list[str] = []
+        self.mapped_rows: list[tuple[int, int, int]] = []  # (first row, mapped call, its output) of mapped blocks
 
     def variable(self, name: str, rows: int, columns: int, lower: list[float], upper: list[float]) -> Symbolic:
         """A rows x columns block of variables, each column bounded by ``lower``/``upper``."""
@@ -347,12 +353,20 @@ class _NLP:
         return v
 
     def constrain(
-        self, name: str, expression: Symbolic, lower: float | Sequence[float], upper: float | Sequence[float]
+        self,
+        name: str,
+        expression: Symbolic,
+        lower: float | Sequence[float],
+        upper: float | Sequence[float],
+        mapped: tuple[int, int] | None = None,
     ) -> None:
-        """lower <= expression <= upper; matrix expressions are taken column by column, bounds per row."""
+        """lower <= expression <= upper; matrix expressions are taken column by column, bounds per row.
+        ``mapped`` = (call, output) when the expression is that output of a mapped interval function."""
         import casadi
 
         rows, columns = int(expression.shape[0]), int(expression.shape[1])
+        if mapped is not None:
+            self.mapped_rows.append((len(self.lbg), *mapped))
         self.g.append(casadi.vec(expression))
         self.lbg += _vector(lower, rows) * columns
         self.ubg += _vector(upper, rows) * columns
@@ -399,6 +413,103 @@ def _interval_function(phase: Phase, C: Array, B: Array, tau: Array) -> Any:
         [x_start, xc, u_a, u_b, h, t_start],
         [casadi.horzcat(*residuals), casadi.horzcat(*path), cost],
     )
+
+
+class _StructuredDerivatives:
+    """The NLP's constraint Jacobian and Lagrangian Hessian, assembled interval by interval.
+
+    CasADi differentiates a mapped function inside an MX graph by seeding it once per colour of the whole
+    Jacobian: on the flexible driver (160 intervals) an IPOPT iteration then took 3.2 s, 0.56 s of it in the
+    Jacobian and 2.5 s in the Hessian, against 9 ms for the constraints themselves.  Here each interval
+    function's Jacobian and Hessian are derived once in SX and mapped; since every interval's arguments z_k are
+    affine in the NLP's variables w (z = A w + b, A constant), its part of the Jacobian is J_k A_k and of the
+    Hessian A_k^T H_k A_k.  The rest of the NLP (boundary constraints, first nodes' path constraints, the Mayer
+    term) is left to CasADi.  The result is the same matrices (a test compares them with CasADi's own).
+    """
+
+    def __init__(self, w: Symbolic, nlp: _NLP, calls: list[tuple[Any, int, list[Symbolic], bool]], mayer: Symbolic):
+        import casadi
+
+        n_rows = len(nlp.lbg)
+        lam_f, lam_g = casadi.MX.sym("lam_f"), casadi.MX.sym("lam_g", n_rows)
+        p = casadi.MX.sym("p", 0, 1)
+        mapped = {row: (call, output) for row, call, output in nlp.mapped_rows}
+        multipliers: dict[int, dict[int, Symbolic]] = {}
+        blocks, rest, row = [], casadi.MX(0.0) + lam_f * mayer, 0
+        stacked = [self._stacked(arguments) for _, _, arguments, _ in calls]
+        selections = [casadi.evalf(casadi.jacobian(z, w)) for z in stacked]
+        for expression in nlp.g:
+            size = int(expression.shape[0])
+            if row in mapped:
+                call, output = mapped[row]
+                function, count, arguments, _ = calls[call]
+                jacobians = self._interval_jacobian(function, output).map(count)(*arguments)
+                blocks.append(casadi.mtimes(self._diagonal(jacobians, count), selections[call]))
+                multipliers.setdefault(call, {})[output] = casadi.reshape(lam_g[row : row + size], size // count, count)
+            else:
+                blocks.append(casadi.jacobian(expression, w))
+                rest = rest + casadi.dot(lam_g[row : row + size], expression)
+            row += size
+        hessian = casadi.hessian(rest, w)[0]
+        for call, (function, count, arguments, has_cost) in enumerate(calls):
+            weights = multipliers.get(call, {})
+            hessians = self._interval_hessian(function, sorted(weights), has_cost).map(count)(
+                *arguments, *[weights[o] for o in sorted(weights)], casadi.repmat(lam_f, 1, count)
+            )
+            A = selections[call]
+            hessian = hessian + casadi.mtimes([A.T, self._diagonal(hessians, count), A])
+        g = casadi.vertcat(*nlp.g)
+        self.jacobian = casadi.Function("nlp_jac_g", [w, p], [g, casadi.vertcat(*blocks)], ["x", "p"], ["g", "jac_g_x"])
+        self.hessian = casadi.Function(
+            "nlp_hess_l",
+            [w, p, lam_f, lam_g],
+            [casadi.triu(hessian)],
+            ["x", "p", "lam_f", "lam_g"],
+            ["triu_hess_gamma_x_x"],
+        )
+
+    @staticmethod
+    def _stacked(arguments: list[Symbolic]) -> Symbolic:
+        """vec of the intervals' arguments, interval after interval (each column-major, as ``_symbols`` orders)."""
+        import casadi
+
+        count = int(arguments[0].shape[1])
+        return casadi.vec(casadi.vertcat(*[casadi.reshape(a, int(a.numel()) // count, count) for a in arguments]))
+
+    @staticmethod
+    def _symbols(function: Any) -> tuple[list[Any], Any]:
+        import casadi
+
+        inputs = [casadi.SX.sym(f"z{i}", function.sparsity_in(i)) for i in range(function.n_in())]
+        return inputs, casadi.vertcat(*[casadi.vec(v) for v in inputs])
+
+    def _interval_jacobian(self, function: Any, output: int) -> Any:
+        import casadi
+
+        inputs, z = self._symbols(function)
+        value = casadi.vec(function(*inputs)[output])
+        return casadi.Function("interval_jacobian", inputs, [casadi.densify(casadi.jacobian(value, z))])
+
+    def _interval_hessian(self, function: Any, outputs: list[int], has_cost: bool) -> Any:
+        import casadi
+
+        inputs, z = self._symbols(function)
+        values = function(*inputs)
+        weights = [casadi.SX.sym(f"lam{o}", int(values[o].numel())) for o in outputs]
+        sigma = casadi.SX.sym("sigma")
+        lagrangian = sum((casadi.dot(lam, casadi.vec(values[o])) for lam, o in zip(weights, outputs)), casadi.SX(0.0))
+        if has_cost:
+            lagrangian = lagrangian + sigma * values[2]
+        hessian = casadi.densify(casadi.hessian(lagrangian, z)[0])
+        return casadi.Function("interval_hessian", [*inputs, *weights, sigma], [hessian])
+
+    @staticmethod
+    def _diagonal(mapped: Any, count: int) -> Any:
+        """The block diagonal of a map's horizontally stacked outputs, one block per interval."""
+        import casadi
+
+        width = int(mapped.shape[1]) // count
+        return casadi.diagcat(*casadi.horzsplit(mapped, width))
 
 
 def _lagrange_slopes(tau: Array, s: float) -> Array:
@@ -481,6 +592,7 @@ class Transcription:
         start: Symbolic = casadi.MX(casadi.DM(x0))
         t_start: Symbolic = casadi.MX(0.0)
         layout: list[dict[str, Any]] = []
+        calls: list[tuple[Any, int, list[Symbolic], bool]] = []  # each phase's interval function, mapped
         for k, phase in enumerate(problem.phases):
             n, m = phase.n_states, phase.n_controls
             if int(start.shape[0]) != n:
@@ -499,10 +611,11 @@ class Transcription:
             nodes = casadi.horzcat(start, points[:, d - 1 :: d])
             h = duration * casadi.DM(fractions).T
             t_intervals = t_start + duration * casadi.DM(offsets[:-1]).T
-            residual, path, cost = _interval_function(phase, C, B, tau).map(N)(
-                nodes[:, :-1], points, u_start, u_end, h, t_intervals
-            )
-            nlp.constrain("dynamics", residual, 0.0, 0.0)
+            interval = _interval_function(phase, C, B, tau)
+            arguments = [nodes[:, :-1], points, u_start, u_end, h, t_intervals]
+            residual, path, cost = interval.map(N)(*arguments)
+            calls.append((interval, N, arguments, phase.running_cost is not None))
+            nlp.constrain("dynamics", residual, 0.0, 0.0, mapped=(len(calls) - 1, 0))
             if phase.path:
                 # the phase's first node, then every collocation point (the others' nodes are points already)
                 # and check point
@@ -512,7 +625,7 @@ class Transcription:
                 nlp.constrain("path", casadi.vertcat(*values), _path_lower(phase, 0.0, rows), upper)
                 positions = _check_positions(phase, tau, offsets, fractions)
                 lower = [v for s in positions for v in _path_lower(phase, float(s), rows)]
-                nlp.constrain("path", casadi.vec(path), lower, upper * len(positions))
+                nlp.constrain("path", casadi.vec(path), lower, upper * len(positions), mapped=(len(calls) - 1, 1))
             if phase.running_cost is not None:
                 objective = objective + casadi.sum2(cost)
             ends.x_start.append(start)
@@ -537,8 +650,10 @@ class Transcription:
             t_start = t_end
         for c in problem.boundary:
             nlp.constrain(c.name, casadi.vertcat(c.function(ends)), c.lower, c.upper)
+        mayer: Symbolic = casadi.MX(0.0)
         if problem.mayer is not None:
-            objective = objective + problem.mayer(ends)
+            mayer = problem.mayer(ends)
+            objective = objective + mayer
         w = casadi.vertcat(*nlp.w)
         g = casadi.vertcat(*nlp.g)
         settings = {
@@ -554,6 +669,9 @@ class Transcription:
         if options.on_iteration is not None:
             self.iteration_callback = _iteration_callback(int(w.shape[0]), int(g.shape[0]), options.on_iteration)
             settings["iteration_callback"] = self.iteration_callback
+        if options.structured_derivatives and not options.expand:
+            derivatives = _StructuredDerivatives(w, nlp, calls, mayer)
+            settings["jac_g"], settings["hess_lag"] = derivatives.jacobian, derivatives.hessian
         self.solver = casadi.nlpsol("collocation", "ipopt", {"x": w, "f": objective, "g": g}, settings)
         self.read = casadi.Function("read", [w], _flatten_layout(layout))
         self.layout = layout
