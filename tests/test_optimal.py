@@ -389,6 +389,32 @@ def test_the_model_option_refuses_a_mismatch_and_the_flexible_models_unsolved_ob
     assert "--objective: not solved for the flexible model" in err
 
 
+@pytest.mark.cli("optimize --kinetic-energy")
+def test_the_kinetic_energy_option_reaches_the_flexible_model_and_is_refused_elsewhere(invoke, monkeypatch):
+    from golfswing.analysis import optimal_flexible
+
+    code, out, err = invoke("optimize", "--preset", "lampsa-driver", "--kinetic-energy", "full")
+    assert code == 2 and out == "" and err.count("\n") == 1
+    assert "--kinetic-energy full: only for the flexible model, not the 'rigid' one" in err
+    with pytest.raises(
+        ParameterError, match="kinetic_energy: expected one of 'second-order', 'full' or None, got 'exact'"
+    ):
+        optimize(preset="driver", kinetic_energy="exact")  # type: ignore[arg-type]
+    seen = []
+
+    def record(params, **options):
+        seen.append(params.shaft.full_kinetic_energy)
+        raise OptimizationError("stopped by the test")
+
+    monkeypatch.setattr(optimal_flexible, "optimize_flexible_swing", record)
+    for choice, full in (("full", True), ("second-order", False)):
+        code, out, err = invoke("optimize", "--preset", "driver", "--kinetic-energy", choice)
+        assert code == 2 and err.strip().endswith("stopped by the test")
+        assert seen.pop() is full
+    invoke("optimize", "--preset", "driver")
+    assert seen.pop() is False  # the preset's own: the dissertation's second order
+
+
 @pytest.mark.cli("optimize --params")
 def test_optimize_reads_a_parameter_file_and_refuses_a_bad_bound_in_one_line(invoke, tmp_path):
     from golfswing import preset_toml

@@ -673,6 +673,7 @@ def optimize(
     baseline: bool = True,
     progress: Callable[[OptimizationProgress], None] | None = None,
     n_modes: int | None = None,
+    kinetic_energy: Literal["second-order", "full"] | None = None,
 ) -> OptimalSwingResult:
     """The best wrist (and shoulder) torque history within the golfer's limits, verified by re-simulation.
 
@@ -728,6 +729,10 @@ def optimize(
         it raises stops the run within one iteration and propagates (how a page cancels a run).
     n_modes
         Flexible model only: the number of shaft modes to solve with (default: the parameters').
+    kinetic_energy
+        Flexible model only: ``"second-order"`` (the dissertation's) or ``"full"`` (every order, whose mass matrix
+        stays positive definite however far the shaft bends; ``[shaft] full_kinetic_energy``); default: the
+        parameters'.  The re-simulation uses the same model.
 
     Returns
     -------
@@ -758,6 +763,12 @@ def optimize(
     resolved = resolve_params(params, preset)
     if model is not None and model != resolved.model:
         raise ParameterError(f"model {model}: the parameters are for the {resolved.model!r} model")
+    if kinetic_energy is not None:
+        if resolved.model != "flexible":
+            raise ParameterError(
+                f"kinetic_energy {kinetic_energy}: only for the flexible model, not the {resolved.model!r} one"
+            )
+        resolved = resolved.with_changes(shaft={"full_kinetic_energy": kinetic_energy == "full"})
     shared = dict(
         wrist_torque_max_Nm=wrist_torque_max_Nm,
         criterion=criterion,

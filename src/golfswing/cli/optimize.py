@@ -29,6 +29,13 @@ from golfswing.models import MODEL_TYPES
     help="Flexible model: solve with M shaft modes (default: the parameters').",
 )
 @click.option(
+    "--kinetic-energy",
+    type=click.Choice(["second-order", "full"]),
+    default=None,
+    help="Flexible model: the dissertation's second-order kinetic energy or the full one, whose mass matrix stays "
+    "positive definite however far the shaft bends (default: the parameters' [shaft] full_kinetic_energy).",
+)
+@click.option(
     "--wrist-torque-max",
     "wrist_torque_max",
     type=float,
@@ -112,6 +119,7 @@ def optimize_command(**options: Any) -> None:
             mesh_tolerance=options["mesh_tolerance"],
             baseline=not options["no_baseline"],
             n_modes=options["n_modes"],
+            kinetic_energy=options["kinetic_energy"],
         )
     except (ParameterError, OptimizationError) as exc:
         raise type(exc)(_option_named(str(exc))) from None
@@ -137,6 +145,7 @@ OPTION_OF = {
     "shoulder_power_max_W": "--shoulder-power-max-W",
     "mesh_tolerance": "--mesh-tolerance",
     "n_modes": "--modes",
+    "kinetic_energy": "--kinetic-energy",
 }
 #: arguments spelled as plain words, renamed only where a message starts with one or names an objective
 WORD_OPTIONS = ("objective", "criterion", "model")
