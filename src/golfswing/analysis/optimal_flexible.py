@@ -570,7 +570,10 @@ def solve_flexible_swing(
         if not attempt.success:
             # the small barrier can stall (measured at T = 25 N m: 3000 iterations on 56 intervals): start cold
             notes.append(f"mesh {level}: the warm start ended {attempt.status}; solved again from IPOPT's own start")
-            attempt = co.solve(refined, co.guess_from_solution(solution), dataclasses.replace(options, expand=expand))
+            stalled, cold = attempt, dataclasses.replace(options, expand=expand)
+            attempt = co.solve(refined, co.guess_from_solution(solution), cold)
+            if stalled.status == "Maximum_Iterations_Exceeded":
+                attempt = _better_from_where_it_stalled(refined, stalled, attempt, cold, level, notes)
         elapsed = time.perf_counter() - started
         solver_time += elapsed
         if not attempt.success:
@@ -601,6 +604,33 @@ def solve_flexible_swing(
             solve,
         )
     return solve
+
+
+def _better_from_where_it_stalled(
+    refined: co.Problem,
+    stalled: co.OCPSolution,
+    attempt: co.OCPSolution,
+    cold: co.SolverOptions,
+    level: int,
+    notes: list[str],
+) -> co.OCPSolution:
+    """A cold start from where the warm start ran out of iterations too; the better of the two that converged.
+
+    The problem has local optima close together: measured on the driver with 2 modes and the full kinetic
+    energy (T = 15 N m), the warm start on the first refined mesh (160 intervals) was still climbing at its 300th
+    iteration (45.1975 m/s), and the cold start from the last mesh's solution ended at 45.1511 or 45.2223 m/s
+    depending on that solution's last digits; the meshes then settled to 45.1847 and 45.2361.
+    """
+    onward = co.solve(refined, co.guess_from_solution(stalled), cold)
+    if onward.success and (not attempt.success or onward.objective < attempt.objective):
+        notes.append(
+            f"mesh {level}: from where the warm start stopped, {-onward.objective:.7f} m/s, better than from the "
+            f"last mesh ({-attempt.objective:.7f} m/s)"
+            if attempt.success
+            else f"mesh {level}: solved from where the warm start stopped ({-onward.objective:.7f} m/s)"
+        )
+        return onward
+    return attempt
 
 
 def optimize_flexible_swing(
