@@ -532,3 +532,30 @@ def test_the_collocation_defect_is_zero_for_an_exact_state_polynomial_and_measur
     wrong = op.co.collocation_defects(phase, lambda x, u, t: [0.0], at=(0.3, 0.5))
     assert exact[0] == pytest.approx(0.0, abs=1e-12)
     assert wrong[0] == pytest.approx(3 * 0.5**2)
+
+
+def test_a_warm_start_that_ran_out_is_also_solved_from_where_it_stopped_and_the_better_answer_kept(monkeypatch):
+    """The cold start from the last mesh and the one from the stalled warm start: the better converged one wins
+    (objectives are minimized: -v_h), and a failed one never does."""
+    import types
+
+    from golfswing.analysis import optimal_flexible as of
+
+    def answer(objective: float, success: bool = True):
+        return types.SimpleNamespace(objective=objective, success=success, status="Solve_Succeeded")
+
+    stalled = answer(-45.19, success=False)
+    from_last_mesh = answer(-45.151)
+    guesses = []
+    monkeypatch.setattr(of.co, "guess_from_solution", lambda solution: guesses.append(solution) or solution)
+    for onward, expected in ((answer(-45.161), "onward"), (answer(-45.10), "last"), (answer(-46.0, False), "last")):
+        monkeypatch.setattr(of.co, "solve", lambda problem, guess, options, onward=onward: onward)
+        notes: list[str] = []
+        kept = of._better_from_where_it_stalled(None, stalled, from_last_mesh, None, 1, notes)  # type: ignore[arg-type]
+        assert guesses.pop() is stalled
+        assert kept is (onward if expected == "onward" else from_last_mesh)
+        assert bool(notes) == (expected == "onward")
+    notes = []
+    monkeypatch.setattr(of.co, "solve", lambda problem, guess, options: answer(-45.0))
+    assert of._better_from_where_it_stalled(None, stalled, answer(-45.3, False), None, 2, notes).objective == -45.0  # type: ignore[arg-type]
+    assert notes == ["mesh 2: solved from where the warm start stopped (45.0000000 m/s)"]
