@@ -143,8 +143,12 @@ WARM_START = {
     "warm_start_bound_frac": 1e-9,
     "warm_start_mult_bound_push": 1e-9,
 }
-#: A warm start that needs more iterations than this is given up for a cold one (measured: 36-57 on the driver).
-WARM_MAX_ITERATIONS = 300
+#: A warm start that needs more iterations than this is given up for a cold one (measured: 36-57 on the driver with
+#: 1 mode).  It was 300: on the driver's 2 modes with the full kinetic energy the warm start on the 160-interval
+#: mesh was still climbing there (45.1983 m/s) and converged after about 450 iterations to 45.2223 m/s, from
+#: which the meshes settle at 45.2361; the cold starts had fallen on 45.1511 or 45.1611 (45.1847 and 45.1887 at
+#: the end).  At 0.3 s an iteration the wait costs at most about 5 min.
+WARM_MAX_ITERATIONS = 1000
 
 
 @dataclass(frozen=True)
