@@ -146,8 +146,9 @@ WARM_START = {
 #: A warm start that needs more iterations than this is given up for a cold one (measured: 36-57 on the driver with
 #: 1 mode).  It was 300: on the driver's 2 modes with the full kinetic energy the warm start on the 160-interval
 #: mesh was still climbing there (45.1983 m/s) and converged after about 450 iterations to 45.2223 m/s, from
-#: which the meshes settle at 45.2361; the cold starts had fallen on 45.1511 or 45.1611 (45.1847 and 45.1887 at
-#: the end).  At 0.3 s an iteration the wait costs at most about 5 min.
+#: which the meshes settle at 45.2361; the cold start from the last mesh had fallen on 45.1511 and the one from
+#: the stalled point on 45.1611 (45.1847 and 45.1887 at the end).  At 0.3 s an iteration the wait costs at most
+#: about 5 min.
 WARM_MAX_ITERATIONS = 1000
 
 
@@ -622,8 +623,9 @@ def _better_from_where_it_stalled(
 
     The problem has local optima close together: measured on the driver with 2 modes and the full kinetic
     energy (T = 15 N m), the warm start on the first refined mesh (160 intervals) was still climbing at its 300th
-    iteration (45.1975 m/s), and the cold start from the last mesh's solution ended at 45.1511 or 45.2223 m/s
-    depending on that solution's last digits; the meshes then settled to 45.1847 and 45.2361.
+    iteration (45.198 m/s), and the cold start from the last mesh's solution ended at 45.1511 or 45.2223 m/s
+    depending on that solution's last digits (first mesh expanded or MX); the meshes then settled to 45.1847 and
+    45.2361.  From the stalled point: 45.1611, and 45.1887 at the end.
     """
     onward = co.solve(refined, co.guess_from_solution(stalled), cold)
     if onward.success and (not attempt.success or onward.objective < attempt.objective):

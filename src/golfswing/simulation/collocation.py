@@ -435,7 +435,7 @@ class _StructuredDerivatives:
         p = casadi.MX.sym("p", 0, 1)
         mapped = {row: (call, output) for row, call, output in nlp.mapped_rows}
         multipliers: dict[int, dict[int, Symbolic]] = {}
-        blocks, rest, row = [], casadi.MX(0.0) + lam_f * mayer, 0
+        blocks, rest, row = [], lam_f * mayer, 0
         stacked = [self._stacked(arguments) for _, _, arguments, _ in calls]
         selections = [casadi.evalf(casadi.jacobian(z, w)) for z in stacked]
         for expression in nlp.g:
