@@ -121,3 +121,17 @@ def test_building_a_model_runs_its_generated_code_without_numba_or_sympy():
         + "".join(f"    {line}\n" for line in build.splitlines())
     )
     assert "numba" in compiled and "golfswing.models.generated.rigid_eom" in compiled
+
+
+@pytest.mark.parametrize("full", [False, True])
+def test_building_a_flexible_model_loads_its_committed_module_without_sympy(full):
+    """Either kinetic energy's committed module is found by name alone; the derivation (sympy) stays unloaded."""
+    loaded = modules_after(
+        "from golfswing.models.flexible import FlexibleSwingModel\n"
+        "from golfswing.params import load_preset\n"
+        f"p = load_preset('driver').with_changes(shaft={{'full_kinetic_energy': {full}}})\n"
+        "FlexibleSwingModel(p).mass_matrix([2.0, -1.0, 0.01, 0.0])"
+    )
+    stem = "flexible_full_m2" if full else "flexible_m2"
+    assert f"golfswing.models.generated.{stem}_eom" in loaded
+    assert not any(m == "sympy" or m.startswith("sympy.") for m in loaded)

@@ -52,6 +52,7 @@ from functools import cache, partial
 import sympy as sp
 
 from golfswing.models.derivation.multibody import Actuator, Derivation, PlanarModel, collect_by_rates, derive
+from golfswing.models.generated import flexible_module_stem as module_stem
 
 SCALARS = (
     "J1",  # arm inertia about the shoulder
@@ -286,12 +287,6 @@ def model(n_modes: int, full: bool = False) -> PlanarModel:
             "points are the shoulder, wrist, the shaft's clamp at the grip's end and the head centre.",
         ),
     )
-
-
-def module_stem(n_modes: int, full: bool = False) -> str:
-    """Name of the generated modules for ``n_modes`` modes (``flexible_m2`` -> ``flexible_m2_eom``;
-    the full kinetic energy's ``flexible_full_m2``)."""
-    return f"flexible_{'full_' if full else ''}m{n_modes}"
 
 
 @cache

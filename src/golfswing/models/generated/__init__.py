@@ -140,14 +140,19 @@ def refresh_kernel_caches(sources: list[Path], cache_dir: Path) -> list[Path]:
     return removed
 
 
+def flexible_module_stem(n_modes: int, full: bool = False) -> str:
+    """Name of the flexible model's generated modules for ``n_modes`` modes (``flexible_m2`` -> ``flexible_m2_eom``;
+    the full kinetic energy's ``flexible_full_m2``).  Here, not in the derivation, so that loading a committed
+    module does not import sympy."""
+    return f"flexible_{'full_' if full else ''}m{n_modes}"
+
+
 @cache
 def load_flexible(n_modes: int, full: bool = False) -> types.ModuleType:
     """The numba module of the flexible-shaft model with ``n_modes`` modes (``full``: every order of the
     kinetic energy)."""
-    from golfswing.models.derivation.flexible import module_stem
-
     try:
-        return _load_numba(module_stem(n_modes, full))
+        return _load_numba(flexible_module_stem(n_modes, full))
     except ModuleNotFoundError:
         return generate_in_memory(n_modes, full)
 
@@ -155,9 +160,9 @@ def load_flexible(n_modes: int, full: bool = False) -> types.ModuleType:
 def generate_in_memory(n_modes: int, full: bool = False) -> types.ModuleType:
     """Derive, print and compile the flexible-shaft module for ``n_modes`` now, without writing a file."""
     from golfswing.models.derivation.codegen import numba_module, numba_module_name
-    from golfswing.models.derivation.flexible import derive_modes, module_stem
+    from golfswing.models.derivation.flexible import derive_modes
 
-    name = numba_module_name(module_stem(n_modes, full))
+    name = numba_module_name(flexible_module_stem(n_modes, full))
     module = types.ModuleType(name)
     module.__file__ = f"<generated {name}>"
     text = numba_module(derive_modes(n_modes, full))
