@@ -49,20 +49,21 @@ def deferred_interrupt() -> Iterator[Callable[[], bool]]:
 
 def stop_pool(pool: object) -> None:
     """Shut a process pool down now: queued work cancelled, running workers ended."""
+    from concurrent.futures import process as futures_process
+
     processes = dict(getattr(pool, "_processes", None) or {})
+    # the pool's manager thread, taken before shutdown(), which forgets it (Python 3.11 sets it to None
+    # whether or not it waits, so a later shutdown(wait=True) joins nothing)
+    thread = getattr(pool, "_executor_manager_thread", None)
     pool.shutdown(wait=False, cancel_futures=True)  # type: ignore[attr-defined]
     for process in processes.values():
         if process.is_alive():
             process.terminate()
     for process in processes.values():
         process.join(timeout=5)
-    # join the pool's manager thread too: left running, its exit hook writes to a closed pipe at
-    # interpreter shutdown and prints a traceback after Ctrl-C
-    pool.shutdown(wait=True)  # type: ignore[attr-defined]
-    # and forget its wake-up pipe: while a traceback still holds the pool, the interpreter's exit hook
-    # (concurrent.futures.process._python_exit) would write to that closed pipe (Python 3.11)
-    from concurrent.futures import process as futures_process
-
-    thread = getattr(pool, "_executor_manager_thread", None)
     if thread is not None:
+        # join it (it ends once its workers have): left running, it closes its wake-up pipe while the
+        # interpreter's exit hook (concurrent.futures.process._python_exit) writes to it, a traceback after
+        # Ctrl-C; and forget that pipe, so the hook does not write to it once closed
+        thread.join(timeout=5)
         futures_process._threads_wakeups.pop(thread, None)  # type: ignore[attr-defined]
